@@ -3,7 +3,7 @@
 Run from the repository root in an environment with helicalc installed and, for the
 peer columns, dynbem (the `peer` extra):
 
-    python3 -m venv /tmp/peer && /tmp/peer/bin/pip install -e '.[peer]'
+    python3 -m venv /tmp/peer && /tmp/peer/bin/pip install '.[peer]'   # not editable: see below
     /tmp/peer/bin/python benchmarks/bench_speed.py            # about 5 minutes
     /tmp/peer/bin/python benchmarks/bench_speed.py --quick    # no 10^6-point sweep, fewer rounds
 
@@ -17,7 +17,9 @@ Printed: per-point time of a 1000-point climb sweep (0 to 10 m/s) and of one
 hover solve, each the median of interleaved rounds with the ratio computed per
 round; the wall time and peak resident memory of `helicalc sweep --csv FILE`
 at 10^5 (and 10^6) points; the cold start of `helicalc hover` against
-`python -c "import numpy"` (medians of interleaved runs); how the in-process
+`python -c "import numpy"` and against importing the four runtime dependencies
+alone (medians of interleaved runs; an editable install compiles helicalc's
+modules on every start when bytecode is not written, so install it normally); how the in-process
 cost grows with points and stations. Nothing here is asserted by a test: the
 figures go into docs/performance.md.
 """
@@ -143,17 +145,38 @@ def cli_sweep(exe: str, points: int) -> tuple[float, float, int]:
     return float(out[0]), float(out[1]) / 1024.0, rows
 
 
-def cold_start(exe: str, runs: int) -> tuple[float, float]:
-    """Medians [s] of `helicalc hover` and `python -c "import numpy"`, interleaved."""
-    ours, numpy_import = [], []
+DEPENDENCIES_IMPORT = "import numpy, typer, rich.console, rich.table; from pydantic import BaseModel, Field"
+
+
+def cold_start(exe: str, runs: int) -> tuple[float, float, float]:
+    """Medians [s] of `helicalc hover`, `python -c "import numpy"` and the import of the four
+    runtime dependencies a table-printing command needs (DEPENDENCIES_IMPORT: the floor of any
+    such start), interleaved."""
+    ours, numpy_import, dependencies = [], [], []
     for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run([exe, "hover"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        ours.append(time.perf_counter() - start)
-        start = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "import numpy"], check=True)
-        numpy_import.append(time.perf_counter() - start)
-    return statistics.median(ours), statistics.median(numpy_import)
+        for times, command in ((ours, [exe, "hover"]), (numpy_import, [sys.executable, "-c", "import numpy"]),
+                               (dependencies, [sys.executable, "-c", DEPENDENCIES_IMPORT])):
+            start = time.perf_counter()
+            subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            times.append(time.perf_counter() - start)
+    return statistics.median(ours), statistics.median(numpy_import), statistics.median(dependencies)
+
+
+OWN_START = (DEPENDENCIES_IMPORT + "\nimport contextlib, io, sys, time\nstart = time.perf_counter()\n"
+             "import helicalc.cli\nsys.argv = ['helicalc', 'hover']\n"
+             "with contextlib.redirect_stdout(io.StringIO()):\n"
+             "    try:\n        helicalc.cli.main()\n    except SystemExit:\n        pass\n"
+             "print(time.perf_counter() - start)")
+
+
+def own_start(runs: int) -> float:
+    """Median [s] of helicalc's own share of a cold `helicalc hover`: importing helicalc.cli
+    and running the command in a process that has already imported the four dependencies (run
+    outside the repository, whose helicalc/ folder would shadow the installed package)."""
+    return statistics.median(
+        float(subprocess.run([sys.executable, "-c", OWN_START], capture_output=True, text=True, check=True,
+                             cwd=tempfile.gettempdir()).stdout)
+        for _ in range(runs))
 
 
 def growth(points_list, stations_list) -> list[tuple[int, int, float]]:
@@ -195,9 +218,12 @@ def main() -> None:
             wall, rss, rows = cli_sweep(exe, points)
             print(f"  helicalc sweep --csv FILE, {points} points: {wall:.1f} s wall "
                   f"({wall / points * 1e3:.3f} ms per point), peak resident {rss:.0f} MB, {rows} rows")
-        ours, numpy_import = cold_start(exe, 7 if args.quick else 15)
+        ours, numpy_import, dependencies = cold_start(exe, 7 if args.quick else 15)
         print(f"  cold `helicalc hover` {ours:.3f} s, `python -c 'import numpy'` {numpy_import:.3f} s: "
-              f"{ours / numpy_import:.2f}x (medians, interleaved)")
+              f"{ours / numpy_import:.2f}x (medians, interleaved); importing numpy, typer, rich and "
+              f"pydantic alone {dependencies:.3f} s: {dependencies / numpy_import:.2f}x")
+        print(f"  helicalc's own share of that start (import and run after the four): "
+              f"{own_start(7 if args.quick else 15) * 1e3:.1f} ms (median)")
     print("in-process totals-only solve [s] by points (rows) and stations (columns):")
     points_list = (1, 10, 100, 1000, 10**4, 10**5)
     stations_list = (20, 100, 400)

@@ -361,6 +361,37 @@ def _register_groups() -> None:
 _register_groups()
 
 
+def _app_for(args: list[str]) -> typer.Typer:
+    """The app that runs ``helicalc ARGS``: for a command's name first, a copy of the app
+    holding that command alone (or that group: ``polar``); the whole app otherwise
+    (``helicalc --help``, ``--version``, an unknown or misspelt command, whose message lists
+    them all). typer builds the click command of every registered command, each parameter
+    inspected, on every start: 17-29 ms of a cold ``helicalc hover`` (typer.main.get_command,
+    the whole app against one command, benchmarks/bench_speed.py's environment). The copy
+    holds the same CommandInfo, so the command's options, help and messages are the same."""
+    import copy
+
+    from typer.main import get_command_name, solve_typer_info_defaults
+
+    def alone(commands, groups) -> typer.Typer:
+        one = copy.copy(app)
+        one.registered_commands, one.registered_groups = commands, groups
+        return one
+
+    def named(info) -> bool:
+        return (info.name or get_command_name(info.callback.__name__)) == name
+
+    name = args[0] if args else ""
+    top_level = list(app.registered_commands)
+    for group in app.registered_groups:
+        group_name = solve_typer_info_defaults(group).name
+        if group_name is None:  # a group without a name: its commands are top-level
+            top_level += group.typer_instance.registered_commands
+        elif group_name == name:
+            return alone([], [group])
+    return next((alone([info], []) for info in top_level if named(info)), app)
+
+
 def _click_exceptions():
     """typer's click exceptions (typer >= 0.26 carries its own copy of click)."""
     try:
@@ -406,7 +437,7 @@ def main() -> None:
     with render.standard_streams(), warnings.catch_warnings():
         warnings.showwarning = _show_warning
         try:
-            code = app(standalone_mode=False)
+            code = _app_for(sys.argv[1:])(standalone_mode=False)
             sys.stdout.flush()
         except render.PipeClosed:
             code = EXIT_BROKEN_PIPE

@@ -6,7 +6,7 @@
 | root_loss | solver.root_loss | prandtl, none | helicalc/theory/losses.py |
 | inflow | solver.inflow | annulus | helicalc/theory/inflow.py |
 | forward_inflow | solver.forward_inflow | uniform, linear, annulus | helicalc/theory/forward/inflow.py |
-| flapping | solver.flapping | hinged, none | helicalc/theory/forward/solve.py |
+| flapping | solver.flapping | hinged, none | helicalc/theory/forward/options.py |
 | compressibility | rotor.compressibility, a polar's own rule | none, prandtl-glauert, karman-tsien | helicalc/airfoil/compressibility.py |
 
 The pydantic Literals of the file schema, the CLI's choices and the docs'
@@ -22,7 +22,7 @@ _REGISTRIES = {  # kind -> (module, registry): imported only when the kind is as
     "root_loss": ("helicalc.theory.losses", "LOSS_MODELS"),
     "inflow": ("helicalc.theory.inflow", "INFLOW_MODELS"),
     "forward_inflow": ("helicalc.theory.forward.inflow", "FORWARD_INFLOW_MODELS"),
-    "flapping": ("helicalc.theory.forward.solve", "FLAPPING_MODELS"),
+    "flapping": ("helicalc.theory.forward.options", "FLAPPING_MODELS"),
     "compressibility": ("helicalc.airfoil.compressibility", "COMPRESSIBILITY"),
 }
 
@@ -41,7 +41,7 @@ def _registries() -> dict:
 
 def _defaults() -> dict:
     from helicalc.theory.bemt.options import BemtOptions
-    from helicalc.theory.forward.solve import ForwardOptions
+    from helicalc.theory.forward.options import ForwardOptions
 
     options, forward = BemtOptions(), ForwardOptions()
     out = {kind: getattr(options, kind).name for kind in ("tip_loss", "root_loss", "inflow")}

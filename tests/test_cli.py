@@ -510,3 +510,23 @@ def test_sweep_rows_carry_the_fixed_conditions_and_failed_stations(run_helicalc_
     assert list(row)[:5] == ["collective_deg", "climb_rate_m_s", "rpm", "altitude_m", "density_kg_m3"]
     assert float(row["climb_rate_m_s"]) == 3.0 and float(row["altitude_m"]) == 0.0
     assert "failed_stations" in row and row["failed_stations"] == ""
+
+
+def test_each_command_alone_is_the_same_command():
+    """cli._app_for builds only the named command (start-up time): for every command and
+    group the whole app has, the command built alone has the same parameters and help;
+    an unknown name, an option or nothing gets the whole app."""
+    import typer.main
+
+    from helicalc import cli
+
+    whole = typer.main.get_command(cli.app)
+    assert len(whole.commands) > 15
+    for name, command in whole.commands.items():
+        alone = typer.main.get_command(cli._app_for([name, "--anything"]))
+        assert list(alone.commands) == [name]
+        built = alone.commands[name]
+        assert [p.opts for p in built.params] == [p.opts for p in command.params]
+        assert built.help == command.help
+    for args in ([], ["--version"], ["hovr"], ["--help"]):
+        assert cli._app_for(args) is cli.app

@@ -38,7 +38,7 @@ import numpy as np
 from helicalc.airfoil.corrections import COMPRESSIBILITY_MODELS
 from helicalc.airfoil.polar import TablePolar, needs_incidence
 from helicalc.airfoil.reynolds import PolarSet, polar_for_reynolds
-from helicalc.airfoil.table import LIMITS, PolarFileError, build_table, check_value, check_values
+from helicalc.airfoil.table import LIMITS, PolarFileError, build_table, check_value, check_values, sorted_unique
 
 NO_THICKNESS = "none"  # the thickness key's value for "no drag rise"
 
@@ -156,7 +156,7 @@ def _csv_table(path, metadata, notes, arrays, lines, select, reynolds, label="")
     if "mach" in arrays:
         mach_col = arrays["mach"][select]
         check_values(path, lines, "mach", mach_col)
-        mach_values = np.unique(mach_col)
+        mach_values = sorted_unique(mach_col)
     else:
         mach_col = np.full(alpha.size, float(metadata.get("mach", 0.0)))
         mach_values = mach_col[:1]
@@ -227,7 +227,7 @@ def read_csv_polar_set(path):
     if bad.size:
         raise PolarFileError(path, int(lines[bad[0]]), "'reynolds' must be > 0")
     tables = []
-    for re in np.unique(re_col):
+    for re in sorted_unique(re_col):
         select = re_col == re
         tables.append(
             _csv_table(path, metadata, notes, arrays, lines, select, float(re), f"Re {re:g}, ")

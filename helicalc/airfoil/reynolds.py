@@ -48,6 +48,7 @@ import numpy as np
 
 from helicalc.airfoil.compressibility import COMPRESSIBILITY, StallPoints
 from helicalc.airfoil.polar import TablePolar, needs_incidence, wrap_angle
+from helicalc.airfoil.table import sorted_unique
 
 REYNOLDS_METHODS = ("interpolate", "nearest")
 REYNOLDS_TOLERANCE = 3.0  # [-] a table's Re within this factor of the asked one is used without comment
@@ -291,7 +292,7 @@ class ReynoldsPolar:
                     f"{polar_set.name}: tables at Re {first.reynolds:.3g} and "
                     f"{table.reynolds:.3g} differ in compressibility"
                 )
-        grid = np.unique(np.concatenate([t.alpha for t in tables]))
+        grid = sorted_unique(np.concatenate([t.alpha for t in tables]))
         cl = np.stack([[np.interp(grid, t.alpha, row) for row in t.cl] for t in tables])
         cd = np.stack([[np.interp(grid, t.alpha, row) for row in t.cd] for t in tables])
         log_re = np.log10([t.reynolds for t in tables]) if len(tables) > 1 else None

@@ -25,6 +25,15 @@ MERGE_TOL = 1e-9  # [rad] incidences of the union grid closer than this are one
 _CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
+def sorted_unique(values) -> np.ndarray:
+    """The distinct values of a finite array, sorted: np.unique without the masked-array check
+    that imports numpy.ma (about 9 ms of a cold start that reads one polar file)."""
+    ordered = np.sort(np.asarray(values).ravel())
+    keep = np.ones(ordered.size, dtype=bool)
+    np.not_equal(ordered[1:], ordered[:-1], out=keep[1:])
+    return ordered[keep]
+
+
 def printable(text) -> str:
     """str(text) with every control character (C0, DEL, C1: terminal escape codes, bells,
     carriage returns, newlines) written as a visible escape (\\x1b, \\n, ...), so that a
@@ -155,7 +164,7 @@ def build_table(
             rows.append((a, cl, cd))
         else:
             rows.append(extend_360(a, cl, cd))
-    grid = np.unique(np.concatenate([r[0] for r in rows]))
+    grid = sorted_unique(np.concatenate([r[0] for r in rows]))
     # the rows' own grids can hold the same incidence a few ulp apart (each Viterna ramp
     # computes it its own way): one point of the union stands for both
     grid = grid[np.concatenate([[True], np.diff(grid) > MERGE_TOL])]

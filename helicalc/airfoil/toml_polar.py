@@ -49,7 +49,7 @@ import numpy as np
 
 from helicalc.airfoil.corrections import COMPRESSIBILITY_MODELS
 from helicalc.airfoil.polar import TablePolar, needs_incidence
-from helicalc.airfoil.table import PolarFileError, build_table, check_value, check_values
+from helicalc.airfoil.table import PolarFileError, build_table, check_value, check_values, sorted_unique
 
 _META_KEYS = ("name", "source", "reynolds", "symmetric", "compressibility", "thickness", "notes")
 _ROW_KEYS = ("mach", "alpha_deg", "cl", "cd", "cm")
@@ -393,7 +393,7 @@ def read_toml_polar(path) -> TablePolar:
             where.key(None, "symmetric"),
             "'symmetric' applies to measured ranges, not to -180..180 tables",
         )
-    grid = np.unique(np.concatenate([r[1] for r in rows]))
+    grid = sorted_unique(np.concatenate([r[1] for r in rows]))
     single = mach_values.size == 1
     return TablePolar(
         alpha=np.radians(grid),

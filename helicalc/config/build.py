@@ -40,7 +40,7 @@ from helicalc.performance.tail import TailRotor
 from helicalc.results import OperatingConditions
 from helicalc.rotor import REFERENCE_STATION, Rotor
 from helicalc.theory.bemt.options import BemtOptions
-from helicalc.theory.forward.solve import DEFAULT_LOCK_NUMBER, BladeFlap, ForwardOptions
+from helicalc.theory.forward.options import DEFAULT_LOCK_NUMBER, BladeFlap, ForwardOptions
 
 RPM_TO_RAD_S = math.pi / 30.0  # [rad/s per rpm]
 CELSIUS_TO_KELVIN = 273.15  # [K]
