@@ -6,6 +6,7 @@ peer columns, dynbem (the `peer` extra):
     python3 -m venv /tmp/peer && /tmp/peer/bin/pip install '.[peer]'   # not editable: see below
     /tmp/peer/bin/python benchmarks/bench_speed.py            # about 5 minutes
     /tmp/peer/bin/python benchmarks/bench_speed.py --quick    # no 10^6-point sweep, fewer rounds
+    python benchmarks/bench_speed.py --cold /tmp/a/bin/helicalc /tmp/b/bin/helicalc   # two versions' starts
 
 Both codes get the Caradonna-Tung rotor (2 blades, R = 1.143 m, root cutout 0.19 m,
 chord 0.1905 m, untwisted, 1250 rpm), 100 stations, the same linear section
@@ -148,18 +149,28 @@ def cli_sweep(exe: str, points: int) -> tuple[float, float, int]:
 DEPENDENCIES_IMPORT = "import numpy, typer, rich.console, rich.table; from pydantic import BaseModel, Field"
 
 
-def cold_start(exe: str, runs: int) -> tuple[float, float, float]:
-    """Medians [s] of `helicalc hover`, `python -c "import numpy"` and the import of the four
-    runtime dependencies a table-printing command needs (DEPENDENCIES_IMPORT: the floor of any
-    such start), interleaved."""
-    ours, numpy_import, dependencies = [], [], []
+def cold_start(exes: list[str], runs: int) -> tuple[list[float], float, float]:
+    """Medians [s] of `helicalc hover` for each executable, of `python -c "import numpy"` and
+    of the import of the four runtime dependencies a table-printing command needs
+    (DEPENDENCIES_IMPORT: the floor of any such start), all interleaved."""
+    ours, numpy_import, dependencies = [[] for _ in exes], [], []
+    commands = [(t, [exe, "hover"]) for t, exe in zip(ours, exes)] + [
+        (numpy_import, [sys.executable, "-c", "import numpy"]), (dependencies, [sys.executable, "-c", DEPENDENCIES_IMPORT])]
     for _ in range(runs):
-        for times, command in ((ours, [exe, "hover"]), (numpy_import, [sys.executable, "-c", "import numpy"]),
-                               (dependencies, [sys.executable, "-c", DEPENDENCIES_IMPORT])):
+        for times, command in commands:
             start = time.perf_counter()
-            subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True,
+                           cwd=tempfile.gettempdir())
             times.append(time.perf_counter() - start)
-    return statistics.median(ours), statistics.median(numpy_import), statistics.median(dependencies)
+    return [statistics.median(t) for t in ours], statistics.median(numpy_import), statistics.median(dependencies)
+
+
+def print_cold_start(exes: list[str], runs: int) -> None:
+    medians, numpy_import, dependencies = cold_start(exes, runs)
+    for exe, ours in zip(exes, medians):
+        print(f"  cold `{exe if len(exes) > 1 else 'helicalc'} hover` {ours:.3f} s: {ours / numpy_import:.2f}x "
+              f"`python -c 'import numpy'` ({numpy_import:.3f} s; medians of {runs}, interleaved)")
+    print(f"  importing numpy, typer, rich and pydantic alone {dependencies:.3f} s: {dependencies / numpy_import:.2f}x")
 
 
 OWN_START = (DEPENDENCIES_IMPORT + "\nimport contextlib, io, sys, time\nstart = time.perf_counter()\n"
@@ -194,7 +205,12 @@ def growth(points_list, stations_list) -> list[tuple[int, int, float]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="no 10^6-point sweep, fewer rounds")
+    parser.add_argument("--cold", nargs="+", metavar="EXE",
+                        help="only the cold start of these helicalc executables (versions in their own venvs), interleaved")
     args = parser.parse_args()
+    if args.cold:
+        print_cold_start(args.cold, 21)
+        return
     rounds = 3 if args.quick else 7
     exe = shutil.which("helicalc", path=str(Path(sys.executable).parent)) or shutil.which("helicalc")
 
@@ -218,10 +234,7 @@ def main() -> None:
             wall, rss, rows = cli_sweep(exe, points)
             print(f"  helicalc sweep --csv FILE, {points} points: {wall:.1f} s wall "
                   f"({wall / points * 1e3:.3f} ms per point), peak resident {rss:.0f} MB, {rows} rows")
-        ours, numpy_import, dependencies = cold_start(exe, 7 if args.quick else 15)
-        print(f"  cold `helicalc hover` {ours:.3f} s, `python -c 'import numpy'` {numpy_import:.3f} s: "
-              f"{ours / numpy_import:.2f}x (medians, interleaved); importing numpy, typer, rich and "
-              f"pydantic alone {dependencies:.3f} s: {dependencies / numpy_import:.2f}x")
+        print_cold_start([exe], 7 if args.quick else 15)
         print(f"  helicalc's own share of that start (import and run after the four): "
               f"{own_start(7 if args.quick else 15) * 1e3:.1f} ms (median)")
     print("in-process totals-only solve [s] by points (rows) and stations (columns):")

@@ -20,6 +20,12 @@ from pathlib import Path
 # helicalc uses no pydantic plugins; looking them up scans every installed package's entry
 # points at start-up (about 15 ms). A user who sets the variable keeps their choice.
 os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+# helicalc's arrays are element-wise and its only linear algebra is batches of 8 x 8 systems:
+# BLAS threads would only cost their start and their stop (about 45 ms of a cold hover on
+# this project's 2-core benchmark machine, more with more cores: docs/performance.md). Set
+# before numpy is imported; a batch's worker processes inherit it; a user's setting stays.
+for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")
 
 import typer  # noqa: E402
 
@@ -459,5 +465,35 @@ def main() -> None:
     sys.exit(code if isinstance(code, int) else 0)
 
 
+def run() -> None:
+    """The console script (pyproject's ``helicalc``, ``python -m helicalc``): main(), and then,
+    when nothing is left to wait for (no exit functions registered, no thread but this one),
+    the process ends at once with main's exit code and the standard streams flushed: the
+    interpreter's teardown, which frees every imported module's objects one by one (about
+    55 ms of a cold ``helicalc hover``: docs/performance.md), is left to the operating system.
+    Otherwise (a batch's worker pool, say) the interpreter exits as usual."""
+    import atexit
+    import threading
+
+    try:
+        main()
+        code = 0
+    except SystemExit as exc:
+        code = exc.code
+    if not isinstance(code, int):  # sys.exit's rule: None is 0, anything else is printed, 1
+        if code is not None:
+            print(code, file=sys.stderr)
+        code = 0 if code is None else 1
+    pending = getattr(atexit, "_ncallbacks", lambda: 1)()  # CPython's count; unknown: wait
+    if pending or threading.active_count() > 1:
+        sys.exit(code)
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError, AttributeError):  # closed or failing: main has reported it
+            pass
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    main()
+    run()

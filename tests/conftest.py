@@ -107,8 +107,8 @@ class CliResult:
 def run_helicalc_inprocess(monkeypatch, capsys):
     """run_helicalc_inprocess(*args, cwd=None) -> CliResult.
 
-    Calls the console script's entry point (helicalc.cli:main) in this process
-    with sys.argv set, as the script would; about a hundred times faster than a
+    Calls helicalc.cli.main, what the console script (helicalc.cli:run) runs, in this
+    process with sys.argv set, as the script would; about a hundred times faster than a
     subprocess, for long tables of cases. An exception escaping main() is what
     the interpreter would print as a traceback: it is returned as such (exit
     code 1, "Traceback" on stderr), so the tests see the same thing either way.

@@ -114,7 +114,7 @@ def cli(run_helicalc_many, folder):
 @pytest.fixture
 def one_by_one(run_helicalc_inprocess, folder):
     """run(*args) -> CliResult: a single-rotor run through the console script's entry point
-    in this process (helicalc.cli.main, as the script calls it)."""
+    in this process (helicalc.cli.main, which the console script runs)."""
     return lambda *args: run_helicalc_inprocess(*args, cwd=folder)
 
 

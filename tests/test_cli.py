@@ -530,3 +530,28 @@ def test_each_command_alone_is_the_same_command():
         assert built.help == command.help
     for args in ([], ["--version"], ["hovr"], ["--help"]):
         assert cli._app_for(args) is cli.app
+
+
+def test_console_script_ends_at_once_only_when_nothing_waits(monkeypatch, capsys):
+    """cli.run (the console script) ends the process with main's exit code without the
+    interpreter's teardown only when no exit function and no other thread waits; otherwise
+    it exits as usual (SystemExit with the same code)."""
+    import atexit
+    import threading
+
+    from helicalc import cli
+
+    ended = []
+    monkeypatch.setattr(os, "_exit", ended.append)
+    monkeypatch.setattr(sys, "argv", ["helicalc", "hover", "--rpm", "1e9"])
+    monkeypatch.setattr(threading, "active_count", lambda: 1)
+    monkeypatch.setattr(atexit, "_ncallbacks", lambda: 0)
+    cli.run()
+    assert ended == [1]
+    assert "--rpm: must be <= 100000.0" in capsys.readouterr().err
+    for callbacks, threads in ((1, 1), (0, 2)):
+        monkeypatch.setattr(atexit, "_ncallbacks", lambda n=callbacks: n)
+        monkeypatch.setattr(threading, "active_count", lambda n=threads: n)
+        with pytest.raises(SystemExit) as exit_:
+            cli.run()
+        assert exit_.value.code == 1 and ended == [1]
