@@ -245,7 +245,8 @@ def sweep(
 
     Solved and written block by block (memory does not grow with the number of points).
     With --csv FILE and more points than fit on a screen, stdout gets a summary instead
-    of the table. Several rotors: a batch (each rotor's records held until all are solved)."""
+    of the table; a table of more than 1000 points is printed in pages of 1000, each with
+    its header. Several rotors: a batch (each rotor's records held until all are solved)."""
     from contextlib import ExitStack
     from functools import partial
 
@@ -271,7 +272,7 @@ def sweep(
     table = not json_out and csv_out != "-"
     summary_only = table and csv_out is not None and total > screenful()
     summary = runs.SweepSummary(axes)
-    table_rows = [] if table and not summary_only else None
+    table_out = None
     with Progress(total) as progress, ExitStack() as outputs:
         csv_sink = outputs.enter_context(render.open_output(csv_out)) if csv_out is not None else None
         json_list = render.JsonListWriter(outputs.enter_context(render.open_output("-"))) if json_out else None
@@ -281,28 +282,35 @@ def sweep(
             if csv_sink is not None:
                 csv_writer = csv_writer or render.CsvWriter(csv_sink, list(block.keys))
                 csv_writer.write_columns(columns)
-            if json_list is not None or table_rows is not None:
+            summary.add(block, columns)
+            if table and not summary_only:
+                table_out = table_out or render.RowTableWriter(_sweep_title(study, summary),
+                                                               axial_table_columns(axes), sys.stdout)
+            if json_list is not None or table_out is not None:
                 rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
                 if json_list is not None:
                     json_list.write(rows)
-                if table_rows is not None:
-                    table_rows.extend(rows)
-            summary.add(block, columns)
+                if table_out is not None:
+                    table_out.write(rows)
             progress(summary.points, total)
         if json_list is not None:
             json_list.close()
     warn_all(summary.warnings(study))
-    title = f"sweep: {header(study)}\n{method_summary(summary.first)}"
-    if table_rows is not None:
-        render.print_row_table(title, table_rows, axial_table_columns(axes), sys.stdout)
+    if table_out is not None:
+        table_out.close()
     elif summary_only:
-        render.message_out(f"{title}\n{summary.text(csv_out)}")
+        render.message_out(f"{_sweep_title(study, summary)}\n{summary.text(csv_out)}")
     code = report_unconverged(bad=summary.points - summary.converged, total=summary.points)
     if code:
         raise typer.Exit(code)
 
 
 SWEEP_BLOCK_POINTS = 1024  # points solved and written at a time by `sweep`
+
+
+def _sweep_title(study, summary) -> str:
+    """The lines above a sweep's table or summary: the rotor and the method of its first block."""
+    return f"sweep: {header(study)}\n{method_summary(summary.first)}"
 
 
 # ----------------------------------------------------------------------------- bundled configs

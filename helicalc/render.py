@@ -527,16 +527,11 @@ def print_quantity_table(title: str, row: dict, columns: Iterable[Column], strea
     console.print(table)
 
 
-def print_row_table(title: str, rows: list[dict], columns: Iterable[Column], stream=None,
-                    group: str | None = None) -> None:
-    """A table with one row per entry of rows; headers show label and unit. group: a key
-    whose runs of equal values (a batch's rotors, by source) are set apart by a rule."""
+def _row_table(rows: list[dict], columns: list[Column], group: str | None = None):
+    """The rich Table of print_row_table."""
     from rich.table import Table
     from rich.text import Text
 
-    columns = list(columns)
-    console = _console(stream)
-    console.print(Text(_printable_lines(title)))
     table = Table()
     for col in columns:
         header = Text(f"{printable(col.label)}\n[{printable(col.unit)}]" if col.unit else printable(col.label))
@@ -546,7 +541,54 @@ def print_row_table(title: str, rows: list[dict], columns: Iterable[Column], str
             table.add_section()
         style = None if row.get("converged", True) else "red"
         table.add_row(*(Text(_cell(row.get(c.key), c.fmt)) for c in columns), style=style)
-    console.print(table)
+    return table
+
+
+def print_row_table(title: str, rows: list[dict], columns: Iterable[Column], stream=None,
+                    group: str | None = None) -> None:
+    """A table with one row per entry of rows; headers show label and unit. group: a key
+    whose runs of equal values (a batch's rotors, by source) are set apart by a rule."""
+    from rich.text import Text
+
+    console = _console(stream)
+    console.print(Text(_printable_lines(title)))
+    console.print(_row_table(rows, list(columns), group))
+
+
+TABLE_PAGE_ROWS = 1000  # [-] rows of one page of a long row table (RowTableWriter)
+
+
+class RowTableWriter:
+    """print_row_table for rows that arrive block by block (a sweep): up to page_rows rows
+    it is the same single table, printed by close(); a longer table is printed in pages of
+    page_rows rows as they fill, each a whole table with its own header and column widths,
+    so that memory does not grow with the number of rows."""
+
+    def __init__(self, title: str, columns: Iterable[Column], stream=None, page_rows: int | None = None):
+        self._title, self._columns, self._stream = title, list(columns), stream
+        self._page_rows = page_rows or TABLE_PAGE_ROWS
+        self._rows: list[dict] = []
+        self._console = None
+
+    def _print_page(self, rows: list[dict]) -> None:
+        from rich.text import Text
+
+        if self._console is None:
+            self._console = _console(self._stream)
+            self._console.print(Text(_printable_lines(self._title)))
+        self._console.print(_row_table(rows, self._columns))
+
+    def write(self, rows: list[dict]) -> None:
+        self._rows.extend(rows)
+        while len(self._rows) > self._page_rows:
+            page, self._rows = self._rows[:self._page_rows], self._rows[self._page_rows:]
+            self._print_page(page)
+
+    def close(self) -> None:
+        """Print what is held: the whole table, or the last page of a long one."""
+        if self._rows or self._console is None:
+            self._print_page(self._rows)
+        self._rows = []
 
 
 def message(text: str) -> None:

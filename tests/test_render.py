@@ -264,3 +264,31 @@ def test_a_closed_stdout_is_an_output_error(monkeypatch):
         render.write_output("x\n", "-")
     with pytest.raises(render.OutputError, match="stdout is closed"):
         render.print_row_table("t", [], [], None)
+
+
+def test_row_table_writer_is_the_table_or_its_pages():
+    """RowTableWriter: rows given block by block up to a page are print_row_table's table to
+    the character; more are pages of page_rows rows, each a table with its header, the title
+    once, every row once and in order."""
+    from helicalc.results import Column
+
+    columns = [Column("climb_rate_m_s", "climb rate", "m/s", ".4g"), Column("converged", "converged", "", "")]
+    rows = [{"climb_rate_m_s": 0.5 * k, "converged": k % 3 != 0} for k in range(25)]
+    whole = io.StringIO()
+    render.print_row_table("sweep: title", rows[:10], columns, whole)
+    streamed = io.StringIO()
+    writer = render.RowTableWriter("sweep: title", columns, streamed, page_rows=10)
+    writer.write(rows[:4])
+    writer.write(rows[4:10])
+    writer.close()
+    assert streamed.getvalue() == whole.getvalue()
+
+    paged = io.StringIO()
+    writer = render.RowTableWriter("sweep: title", columns, paged, page_rows=10)
+    for start in range(0, 25, 7):
+        writer.write(rows[start:start + 7])
+    writer.close()
+    text = paged.getvalue()
+    assert text.count("sweep: title") == 1 and text.count("climb rate") == 3
+    values = [line.split("│")[1].strip() for line in text.splitlines() if line.startswith("│")]
+    assert [v for v in values if v and v != "[m/s]"] == [format(r["climb_rate_m_s"], ".4g") for r in rows]

@@ -95,6 +95,18 @@ def test_long_sweep_to_a_file_prints_a_summary(run_helicalc_inprocess, tmp_path)
     assert "┃" in short.stdout  # a screenful: the table as before
 
 
+def test_long_sweep_table_is_printed_in_pages(run_helicalc_inprocess, monkeypatch):
+    """A sweep's table on stdout longer than a page (render.TABLE_PAGE_ROWS) is printed page
+    by page as the blocks are solved, each page with its header: memory does not grow."""
+    from helicalc import render
+
+    monkeypatch.setattr(render, "TABLE_PAGE_ROWS", 40)
+    proc = run_helicalc_inprocess("sweep", "caradonna_tung", "--stations", "20", "--vz", "0:10:0.1")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count("sweep: ") == 1 and proc.stdout.count("┃ climb rate") == 3
+    assert proc.stdout.count("\n│") == 101
+
+
 def test_sigterm_while_writing_leaves_no_temporary_file(helicalc_exe, cli_env, tmp_path):
     """A SIGTERM in the middle of a long sweep to a file: no partial file, no stale
     temporary file, the signal's exit status."""
