@@ -105,23 +105,33 @@ class AnnulusMomentum:
         f [-], C_L and C_n [-]; and the descent extra (or None): the module docstring's
         residual, with the empirical curve where annulus momentum has no valid solution."""
         sr = problem.sigma_r[i]
-        axial = f * c * abs_s
-        if problem.opts.swirl:
-            axial = axial + problem.quarter_sigma_r[i] * cl * s  # swirl from the bound circulation (lift) only
-        residual = sr * cn - problem.kappa * f * s * abs_s + problem.kappa_lam[i] * axial
+        # sr * cn - kappa * f * s * abs_s + kappa_lam * (f * c * abs_s [+ quarter_sigma_r * cl * s]),
+        # evaluated in place in that order: the same numbers without the temporaries
+        axial = f * c
+        axial *= abs_s
+        if problem.opts.swirl:  # swirl from the bound circulation (lift) only
+            lift = problem.quarter_sigma_r[i] * cl
+            lift *= s
+            axial += lift
+        momentum = problem.kappa * f
+        momentum *= s
+        momentum *= abs_s
+        residual = sr * cn
+        residual -= momentum
+        axial *= problem.kappa_lam[i]
+        residual += axial
         extra = None
         if problem.any_axial_motion:
-            residual, extra = self._empirical(problem, residual, i, s, c, f, sr, cn, cl * s)
+            residual, extra = self._empirical(problem, residual, i, s, c, f, sr, cn, cl)
         return residual, extra
 
-    def tangential_velocity(self, problem, phi, f, cl, extra):
-        """U_t = Omega r - w [m/s] of every element at its root phi [rad], with regular
-        (the torque balance has a solution) and empirical (the element is on the
-        vortex-ring curve) flags."""
+    def tangential_velocity(self, problem, phi, s, c, f, cl, extra):
+        """U_t = Omega r - w [m/s] of every element at its root phi [rad] (s, c: its sine and
+        cosine), with regular (the torque balance has a solution) and empirical (the element
+        is on the vortex-ring curve) flags."""
         n = phi.size
         if problem.opts.swirl:
-            s = np.sin(phi)
-            y, regular = momentum_swirl_ratio(f, s, np.cos(phi), problem.sigma_r, cl * s)
+            y, regular = momentum_swirl_ratio(f, s, c, problem.sigma_r, cl * s)
             u_t = y * problem.omega_r
         else:
             regular = np.ones(n, dtype=bool)
@@ -134,7 +144,7 @@ class AnnulusMomentum:
             empirical[pos] = on_curve
         return u_t, regular, empirical
 
-    def _empirical(self, problem, residual, i, s, c, f, sr, cn, ct_lift):
+    def _empirical(self, problem, residual, i, s, c, f, sr, cn, cl):
         """Replace the annulus momentum relation by the empirical curve where it has no
         valid solution (module docstring, "Descent" and "Negative thrust in climb"): stations
         in descent whose momentum-theory solution at phi has V_i > -V_z / 2, and climbing
@@ -153,10 +163,11 @@ class AnnulusMomentum:
         where = np.flatnonzero(moving)
         lam = lam_all[where]
         sense = np.where(lam > 0, 1.0, -1.0)  # +1: a climbing station, reflected into descent
-        s, c, f, sr, cn, ct_lift = (  # (the full arrays indexed directly, scalars broadcast first)
+        s, c, f, sr, cn, cl = (  # (the full arrays indexed directly, scalars broadcast first)
             a[where] if np.shape(a) == shape else np.broadcast_to(a, shape)[where]
-            for a in (s, c, f, sr, cn, ct_lift)
+            for a in (s, c, f, sr, cn, cl)
         )
+        ct_lift = cl * s  # C_L sin(phi), of these elements only
         t = t_all[where] if np.shape(t_all) == shape else s / c  # s / c of these elements, as computed above
         lam_m = -sense * lam  # the reflected inflow ratio, < 0 (descent relative to the thrust)
         t_m = -sense * t

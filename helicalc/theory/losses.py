@@ -92,7 +92,16 @@ class PrandtlLoss:
     def factor(self, constant, abs_sin_phi):
         """F = (2/pi) arccos(exp(-g / |sin(phi)|)) [-] from a station constant g [-] (tip_constant
         or root_constant) and |sin(phi)| [-]."""
-        return _TWO_OVER_PI * np.arccos(np.exp(-constant / np.maximum(abs_sin_phi, _TINY_SIN)))
+        ratio = constant / np.maximum(abs_sin_phi, _TINY_SIN)  # g / |sin(phi)|
+        if not isinstance(ratio, np.ndarray):  # scalars
+            return _TWO_OVER_PI * np.arccos(np.exp(-ratio))
+        # in place on the fresh array: the same numbers without the temporaries (-(g / s) is (-g) / s
+        # exactly)
+        np.negative(ratio, out=ratio)
+        np.exp(ratio, out=ratio)
+        np.arccos(ratio, out=ratio)
+        ratio *= _TWO_OVER_PI
+        return ratio
 
 
 LOSS_MODELS = {model.name: model for model in (PrandtlLoss(), NoLoss())}

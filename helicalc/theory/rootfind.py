@@ -81,7 +81,7 @@ def find_roots(
 
 def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rtol, ftol, max_iterations):
     """Chandrupatla's iterations on the running elements idx (find_roots)."""
-    t = np.clip(fa / (fa - fb), 0.01, 0.99)
+    t = np.minimum(np.maximum(fa / (fa - fb), 0.01), 0.99)  # np.clip's numbers, without its wrapper
     t = np.where(np.isfinite(t), t, 0.5)
 
     for iteration in range(1, max_iterations + 1):
@@ -101,24 +101,27 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         a_smaller = np.abs(fa) < np.abs(fb)
         xm = np.where(a_smaller, a, b)
         fm = np.where(a_smaller, fa, fb)
-        tol = rtol * np.abs(xm) + xtol
-        width = np.abs(b - c)
-        tlim = tol / width
-        done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~np.isfinite(ft)
+        tlim = (rtol * np.abs(xm) + xtol) / np.abs(b - c)  # the tolerance over the bracket's width
+        finite = np.isfinite(ft)
+        done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
         if done.any():
             finished = idx[done]
             x_out[finished] = xm[done]
-            converged[finished] = np.isfinite(ft[done])
+            converged[finished] = finite[done]
             iterations[finished] = iteration
             keep = ~done
             idx, a, b, c, fa, fb, fc, tlim = (v[keep] for v in (idx, a, b, c, fa, fb, fc, tlim))
             if idx.size == 0:
                 break
 
-        xi = (a - b) / (c - b)
-        ph = (fa - fb) / (fc - fb)
+        ab, fab, fcb = a - b, fa - fb, fc - fb
+        xi = ab / (c - b)
+        ph = fab / fcb
         use_iqi = (ph * ph < xi) & ((1.0 - ph) ** 2 < 1.0 - xi)
-        t_iqi = fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (fc - fb)
+        # Scherer's fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (fc - fb)
+        # with the differences above: each sign change cancels exactly (IEEE rounding is symmetric), and
+        # where a difference is zero use_iqi is False
+        t_iqi = fa / fab * fc / fcb - (c - a) / ab * fa / (fc - fa) * fb / fcb
         t = np.where(use_iqi, t_iqi, 0.5)
         t = np.minimum(np.maximum(t, tlim), 1.0 - tlim)  # np.clip's numbers, without its wrapper
 

@@ -85,8 +85,8 @@ class ElementProblem:
     def evaluate(self, phi, i):
         """Residual and the quantities behind it at inflow angles phi [rad] for elements i.
 
-        Returns residual, f, alpha, mach, cl, cd, cn, ct and the inflow model's
-        extra (for the descent stations on the empirical curve: positions in i,
+        Returns residual, s = sin(phi), c = cos(phi), f, alpha, mach, cl, cd, cn, ct
+        and the inflow model's extra (for the descent stations on the empirical curve: positions in i,
         U_t / (Omega r), whether the curve applies, whether the swirl balance was
         solved; None when no element of i uses it).
         """
@@ -94,12 +94,16 @@ class ElementProblem:
         abs_s = np.abs(s)
         f = self.loss(abs_s, i)
         alpha = self.theta[i] - phi
-        mach = self.omega_r[i] / (np.maximum(c, 1e-12) * self.sound[i])  # the polar's Mach number
+        mach = np.maximum(c, 1e-12)  # the polar's Mach number, omega_r / (max(c, 1e-12) sound), in place
+        mach *= self.sound[i]
+        np.divide(self.omega_r[i], mach, out=mach)
         cl, cd = self.section(alpha, mach, i)
-        cn = cl * c - cd * s
-        ct = cl * s + cd * c
+        cn = cl * c  # cl c - cd s and cl s + cd c, in place
+        cn -= cd * s
+        ct = cl * s
+        ct += cd * c
         residual, extra = self.inflow.residual(self, i, s, c, abs_s, f, cl, cn)
-        return residual, f, alpha, mach, cl, cd, cn, ct, extra
+        return residual, s, c, f, alpha, mach, cl, cd, cn, ct, extra
 
     def residual(self, phi, i):
         """R(phi) [-] of elements i at inflow angles phi [rad]: evaluate's first value, by the
@@ -111,12 +115,14 @@ class ElementProblem:
         alpha = self.theta[i] - phi
         mach = self.omega_r[i] / (np.maximum(c, 1e-12) * self.sound[i]) if self.uses_mach else None
         cl, cd = self.section(alpha, mach, i)
-        cn = cl * c - cd * s
+        cn = cl * c
+        cn -= cd * s
         return self.inflow.residual(self, i, s, c, abs_s, f, cl, cn)[0]
 
 
-def element_loads(problem: ElementProblem, rotor, phi, f, cl, cd, cn, ct, extra):
-    """Velocities and loads of every element at its root phi [rad].
+def element_loads(problem: ElementProblem, rotor, phi, s, c, f, cl, cd, cn, ct, extra):
+    """Velocities and loads of every element at its root phi [rad] (s, c: its sine and cosine;
+    the other quantities ElementProblem.evaluate's there).
 
     Returns a dict of flat arrays: induced_velocity V_i [m/s] (normal to the
     disc, positive down), swirl_velocity w [m/s], thrust_per_length dT/dr
@@ -125,9 +131,9 @@ def element_loads(problem: ElementProblem, rotor, phi, f, cl, cd, cn, ct, extra)
     (the element used the empirical vortex-ring curve) flags.
     """
     grid = problem.grid
-    u_t, regular, empirical = problem.inflow.tangential_velocity(problem, phi, f, cl, extra)
+    u_t, regular, empirical = problem.inflow.tangential_velocity(problem, phi, s, c, f, cl, extra)
     u_a = u_t * np.tan(phi)
-    v_r2 = (u_t / np.cos(phi)) ** 2
+    v_r2 = (u_t / c) ** 2
     q_dyn = 0.5 * grid.density * grid.chord * v_r2 * rotor.blades
     return {
         "thrust_per_length": q_dyn * cn,

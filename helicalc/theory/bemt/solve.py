@@ -250,7 +250,7 @@ def _first_guess(prob, phi0, evaluated):
     side with the induced flow, so R has no root between phi0 and the bracket, which then
     holds the first root from phi0 (the root rule) whenever it holds one. Only a starting
     bracket: where it does not bracket the root, the search from phi0 decides."""
-    _, _, alpha0, _, cl0, _, _, _, _ = evaluated
+    _, _, _, _, alpha0, _, cl0, _, _, _, _ = evaluated
     positive = (prob.lam >= 0) & (alpha0 > 1e-3) & (cl0 > 0)
     negative = (prob.lam > 0) & (alpha0 < -1e-3) & (cl0 < 0)
     if negative.any():
@@ -360,8 +360,8 @@ def _solve_block(rotor, grid, opts):
         max_iterations=opts.max_iterations,
     )
     phi = np.where(np.isfinite(root.x), root.x, 0.0)
-    residual, f, alpha, mach, cl, cd, cn, ct, extra = prob.evaluate(phi, ALL)
-    loads = element_loads(prob, rotor, phi, f, cl, cd, cn, ct, extra)
+    residual, s, c, f, alpha, mach, cl, cd, cn, ct, extra = prob.evaluate(phi, ALL)
+    loads = element_loads(prob, rotor, phi, s, c, f, cl, cd, cn, ct, extra)
     scale = prob.sigma_r * np.abs(cn) + prob.kappa
     ok = root.converged & loads["regular"] & (np.abs(residual) <= opts.residual_tolerance * scale)
     fields = {
