@@ -91,16 +91,11 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         ft = np.asarray(f(xt, idx), dtype=float)
         # the sign test of the bracket; an exact zero or a NaN ends the element below anyway
         same = (ft > 0) == (fa > 0)
-        c = np.where(same, a, b)
-        fc = np.where(same, fa, fb)
-        b = np.where(same, b, a)
-        fb = np.where(same, fb, fa)
+        c, fc, b, fb = _select(same, (a, b), (fa, fb), (b, a), (fb, fa))
         a = xt
         fa = ft
 
-        a_smaller = np.abs(fa) < np.abs(fb)
-        xm = np.where(a_smaller, a, b)
-        fm = np.where(a_smaller, fa, fb)
+        xm, fm = _select(np.abs(fa) < np.abs(fb), (a, b), (fa, fb))
         tlim = (rtol * np.abs(xm) + xtol) / np.abs(b - c)  # the tolerance over the bracket's width
         finite = np.isfinite(ft)
         done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
@@ -122,10 +117,21 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         # with the differences above: each sign change cancels exactly (IEEE rounding is symmetric), and
         # where a difference is zero use_iqi is False
         t_iqi = fa / fab * fc / fcb - (c - a) / ab * fa / (fc - fa) * fb / fcb
-        t = np.where(use_iqi, t_iqi, 0.5)
+        t, = _select(use_iqi, (t_iqi, 0.5))
         t = np.minimum(np.maximum(t, tlim), 1.0 - tlim)  # np.clip's numbers, without its wrapper
 
     if idx.size:  # ran out of iterations: report the best point, unconverged
         x_out[idx] = np.where(np.abs(fa) < np.abs(fb), a, b)
         iterations[idx] = max_iterations
     return RootResult(x=x_out, converged=converged, iterations=iterations)
+
+
+def _select(mask, *pairs):
+    """np.where(mask, x, y) for each pair (x, y); the xs or the ys themselves where mask is all True or
+    all False (the common case: every element of a block on the same branch), without the copies.
+    Nothing in _iterate writes into its arrays, so returning them as they are is safe."""
+    if mask.all():
+        return [x for x, _ in pairs]
+    if not mask.any():
+        return [y for _, y in pairs]
+    return [np.where(mask, x, y) for x, y in pairs]
