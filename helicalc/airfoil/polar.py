@@ -35,8 +35,8 @@ def wrap_angle(alpha):
     """alpha [rad] wrapped into [-pi, pi): returned as it is when every value is already
     inside (the common case in the solver; the modulo would only move its last bit)."""
     a = np.asarray(alpha, dtype=float)
-    if a.size and -np.pi <= a.min() and a.max() < np.pi:
-        return a
+    if a.size and -np.pi <= np.minimum.reduce(a, axis=None) and np.maximum.reduce(a, axis=None) < np.pi:
+        return a  # (the ufuncs' reductions are a.min() and a.max() without their method wrappers)
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
@@ -104,7 +104,8 @@ class LinearPolar:
         is accepted and ignored (an analytic section has no Reynolds number)."""
         a = wrap_angle(alpha)
         if self.cd1 == 0.0 and self.cd2 == 0.0:  # a constant drag: its value, without the zero terms
-            cd = np.full(np.shape(a), self.cd0)
+            cd = np.empty(a.shape)  # (np.full's numbers without its wrapper)
+            cd.fill(self.cd0)
         else:
             cd = self.cd0 + self.cd1 * a + self.cd2 * a * a
         if needs_incidence(self.compressibility):
@@ -117,7 +118,7 @@ class LinearPolar:
             cl = np.minimum(np.maximum(self.lift_slope * a, -self.cl_max), self.cl_max)
             if self.compressibility != "none":
                 cl = COMPRESSIBILITY[self.compressibility].lift(cl, mach, self.reference_mach)
-        if np.shape(cl) == np.shape(cd) == np.shape(a):  # fresh arrays of one shape already
+        if cl.shape == cd.shape == a.shape:  # fresh arrays of one shape already
             return cl, cd
         cl, cd = np.broadcast_arrays(cl, cd)
         return cl.copy(), cd.copy()

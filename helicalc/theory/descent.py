@@ -156,14 +156,17 @@ def curve_point(w):
 
 
 def _newton(x, w):
-    """curve_point's Newton steps from x, with E and dE/dx written out (the operations of
-    empirical_induced_ratio and empirical_induced_slope: the same numbers, fewer calls)."""
+    """curve_point's Newton steps x - (-x / E - w) / (d(-x/E)/dx) from x, with E and dE/dx written
+    out (the operations of empirical_induced_ratio and empirical_induced_slope: the same numbers,
+    fewer calls). The step is written without its two sign changes, -(x / E + w) over
+    -(E - x dE/dx) / E^2, which cancel exactly (IEEE rounding is symmetric), and x 4 c4 as
+    x (4 c4) (a product with 4 is exact)."""
     c0, c1, c2, c3, c4 = _COEFFICIENTS
-    two_c2, three_c3 = 2 * c2, 3 * c3
+    two_c2, three_c3, four_c4 = 2 * c2, 3 * c3, 4 * c4
     for _ in range(_NEWTON_STEPS):
         e = c0 + x * (c1 + x * (c2 + x * (c3 + x * c4)))
-        slope = -(e - x * (c1 + x * (two_c2 + x * (three_c3 + x * 4 * c4)))) / (e * e)  # d(-x/E)/dx < 0
-        x = x - (-x / e - w) / slope
+        slope = (e - x * (c1 + x * (two_c2 + x * (three_c3 + x * four_c4)))) / (e * e)  # -d(-x/E)/dx > 0
+        x = x - (x / e + w) / slope
     return x
 
 

@@ -204,10 +204,12 @@ def momentum_swirl_ratio(f, s, c, sigma_r, ct_lift):
     for loss factor f, s = sin(phi), c = cos(phi), local solidity sigma_r and
     ct_lift = C_L sin(phi) [-]. Returns the ratio and regular (1 + q > 0); NaN where not
     regular. Finite at phi = 0, where q = 0: no circulation-borne swirl without a sign of flow."""
-    ratio = sigma_r * ct_lift / np.where(s == 0, 1.0, np.abs(s))
-    denominator = 4.0 * f * c + np.where(s == 0, 0.0, ratio)
+    zero = s == 0
+    ratio = sigma_r * ct_lift / np.where(zero, 1.0, np.abs(s))
+    four_fc = 4.0 * f * c
+    denominator = four_fc + np.where(zero, 0.0, ratio)
     regular = denominator > 0
-    y = np.where(regular, 4.0 * f * c / denominator, np.nan)  # (division errors ignored by solve)
+    y = np.where(regular, four_fc / denominator, np.nan)  # (division errors ignored by solve)
     return y, regular
 
 
@@ -233,7 +235,8 @@ def _swirl_ratio(t, lam, a):
     def g(y, k):
         if k.size == t.size:  # find_roots' indices ascend: all of them are every element (a view)
             k = slice(None)
-        return (1.0 - y) * _empirical_flux(y * t[k] - lam[k], lam[k]) - a[k] * y * y
+        lam_k = lam[k]
+        return (1.0 - y) * _empirical_flux(y * t[k] - lam_k, lam_k) - a[k] * y * y
 
     every = np.arange(t.size)
     lo = np.where(a >= 0, 0.0, 1.0)

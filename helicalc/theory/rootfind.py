@@ -53,6 +53,7 @@ def find_roots(
     of Chandrupatla's paper, which saves steps when the root sits near one end.
     """
     lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
     n = lower.size
     x_out = np.full(n, np.nan)
     converged = np.zeros(n, dtype=bool)
@@ -63,16 +64,21 @@ def find_roots(
     valid = np.isfinite(f_lower) & np.isfinite(f_upper) & (np.sign(f_lower) * np.sign(f_upper) <= 0)
     exact_lower = valid & (f_lower == 0)
     exact_upper = valid & (f_upper == 0) & ~exact_lower
-    x_out[exact_lower] = lower[exact_lower]
-    x_out[exact_upper] = np.asarray(upper, dtype=float)[exact_upper]
-    converged[exact_lower | exact_upper] = True
+    exact = exact_lower | exact_upper
+    if exact.any():
+        x_out[exact_lower] = lower[exact_lower]
+        x_out[exact_upper] = upper[exact_upper]
+        converged[exact] = True
 
-    idx = np.flatnonzero(valid & ~(exact_lower | exact_upper))
-    # Scherer's naming: a newest estimate, b the bracket's other end, c the one before.
-    b = lower[idx]  # fancy indexing copies
-    fb = f_lower[idx]
-    a = np.asarray(upper, dtype=float)[idx]
-    fa = f_upper[idx]
+    # Scherer's naming: a newest estimate, b the bracket's other end, c the one before (_iterate
+    # writes into none of them, so where every bracket runs they are the arrays given, not copies)
+    running = valid & ~exact
+    if running.all():
+        idx = np.arange(n)
+        b, fb, a, fa = lower, f_lower, upper, f_upper
+    else:
+        idx = np.flatnonzero(running)
+        b, fb, a, fa = lower[idx], f_lower[idx], upper[idx], f_upper[idx]
     c, fc = a, fa  # replaced in the first iteration
     with np.errstate(divide="ignore", invalid="ignore"):  # once for the whole loop: it is not free
         return _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rtol, ftol,

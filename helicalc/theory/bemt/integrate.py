@@ -21,7 +21,7 @@ def _over_disc(per_element, weight):
     from (points, azimuths, stations) (one azimuth in axial flight: the plain sum). NaN for
     a point with an unconverged element (its elements are NaN), which the point mask sets
     anyway."""
-    per_azimuth = np.sum(per_element * weight, axis=2)
+    per_azimuth = np.add.reduce(per_element * weight, axis=2)  # np.sum's numbers without its wrapper
     return per_azimuth[:, 0] if per_azimuth.shape[1] == 1 else per_azimuth.mean(axis=1)
 
 
@@ -59,7 +59,7 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
     figure_of_merit = np.where(power > 0, p_ideal / power, np.nan)  # (errors ignored by solve)
     power_loading = np.where(power > 0, thrust / power, np.nan)
     annulus_area = 2 * np.pi * blade.radius[None, None, :] * dr
-    mean_vi = _over_disc(fields["induced_velocity"], annulus_area) / np.sum(annulus_area)
+    mean_vi = _over_disc(fields["induced_velocity"], annulus_area) / np.add.reduce(annulus_area, axis=None)
     performance = RotorPerformance(
         thrust=thrust, torque=torque, power=power, ct=ct, cq=cq, cp=cp,
         ct_over_sigma=ct / sigma, figure_of_merit=figure_of_merit,
@@ -76,11 +76,10 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
         r_over_r=blade.r_over_r, radius=blade.radius, converged=spanwise_shape(station_ok),
         empirical=spanwise_shape(empirical), multiple_roots=spanwise_shape(multiple_roots), **{k: spanwise_shape(v) for k, v in fields.items()},
     ) if spanwise else None
-    failed_any_azimuth = np.any(~station_ok, axis=1)
     if converged.all():
         failed = ((),) * converged.size
     else:  # one pass over the failed elements, not a Python loop over every point
-        point, station = np.nonzero(failed_any_azimuth)
+        point, station = np.nonzero(np.any(~station_ok, axis=1))  # failed at any azimuth
         split = np.split(station, np.cumsum(np.bincount(point, minlength=converged.size))[:-1])
         failed = tuple(tuple(part.tolist()) for part in split)
     state = descent.flow_state(cond.climb_rate, thrust, v_h)

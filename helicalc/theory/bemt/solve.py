@@ -283,9 +283,9 @@ def _attached(prob, alpha, phi, i):
 _ATTACHED = 0.02  # [-] secant lift slopes at alpha and alpha / 2 this close: attached in between
 
 
-_GUESS_BRACKETS = ((0.93, 1.08),)  # [-] of the way from phi0 to the first guess: the starting
-# brackets, tried in turn (the estimate is within 0.5 % for nine stations in ten and 4 % for all
-# in hover and climb; a narrower first bracket saves no root-finder iteration: measured)
+_GUESS_BRACKET = (0.93, 1.08)  # [-] of the way from phi0 to the first guess: the starting bracket
+# (the estimate is within 0.5 % for nine stations in ten and 4 % for all in hover and climb; a
+# narrower bracket saves no root-finder iteration: measured)
 
 
 def _solve_block(rotor, grid, opts):
@@ -297,32 +297,27 @@ def _solve_block(rotor, grid, opts):
     at_phi0 = prob.evaluate(phi0, ALL)
     r0 = at_phi0[0]
     far_end = np.where(r0 >= 0, _PHI_LIMIT, -_PHI_LIMIT)
-    # 1. a narrow bracket around the small-angle estimate (climb and hover, positive thrust),
-    # then a wider one where the narrow one does not hold the root
+    # 1. a narrow bracket around the small-angle estimate (climb and hover, positive thrust)
     guess = _first_guess(prob, phi0, at_phi0)
     g = np.flatnonzero(np.isfinite(guess) & (r0 != 0))
     bracketed = None
     if g.size:
-        lo, hi, r_lo, r_hi = (np.empty(g.size) for _ in range(4))
-        bracketed = np.zeros(g.size, dtype=bool)
-        todo = np.arange(g.size)
-        for near, far in _GUESS_BRACKETS:
-            e = g[todo]
-            step = guess[e] - phi0[e]
-            lo_t = phi0[e] + near * step  # the near end (towards phi0), then the far one
-            hi_t = np.clip(phi0[e] + far * step, -_PHI_LIMIT, _PHI_LIMIT)
-            both = prob.residual(np.concatenate((lo_t, hi_t)), np.concatenate((e, e)))
-            lo[todo], hi[todo], r_lo[todo], r_hi[todo] = lo_t, hi_t, both[:e.size], both[e.size:]
-            sign0 = np.sign(r0[e])
-            ok = (sign0 * r_lo[todo] > 0) & (sign0 * r_hi[todo] < 0)
-            bracketed[todo] = ok
-            todo = todo[~ok]
-            if todo.size == 0:
-                break
+        near, far = _GUESS_BRACKET
+        phi0_g = phi0[g]
+        step = guess[g] - phi0_g
+        lo = phi0_g + near * step  # the near end (towards phi0), then the far one (np.clip's numbers)
+        hi = np.minimum(np.maximum(phi0_g + far * step, -_PHI_LIMIT), _PHI_LIMIT)
+        both = prob.residual(np.concatenate((lo, hi)), np.concatenate((g, g)))
+        r_lo, r_hi = both[:g.size], both[g.size:]
+        sign0 = np.sign(r0[g])
+        bracketed = (sign0 * r_lo > 0) & (sign0 * r_hi < 0)
     if g.size == n and bracketed.all():  # every element: the brackets, ascending
         rising = lo < hi
-        lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
-        f_lower, f_upper = np.where(rising, r_lo, r_hi), np.where(rising, r_hi, r_lo)
+        if rising.all():  # (positive thrust everywhere, as in hover: the arrays as they are)
+            lower, upper, f_lower, f_upper = lo, hi, r_lo, r_hi
+        else:
+            lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
+            f_lower, f_upper = np.where(rising, r_lo, r_hi), np.where(rising, r_hi, r_lo)
         several = np.zeros(n, dtype=bool)
     else:
         near_x, near_f = phi0.copy(), r0.copy()
