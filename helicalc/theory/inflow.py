@@ -160,39 +160,38 @@ class AnnulusMomentum:
         moving = descent | (climb & (t_all < lam_all))
         if not moving.any():
             return residual, None
+        def take(a, at):  # the full arrays indexed directly, scalars broadcast first
+            return a[at] if np.shape(a) == shape else np.broadcast_to(a, shape)[at]
+
         where = np.flatnonzero(moving)
         lam = lam_all[where]
-        sense = np.where(lam > 0, 1.0, -1.0)  # +1: a climbing station, reflected into descent
-        s, c, f, sr, cn, cl = (  # (the full arrays indexed directly, scalars broadcast first)
-            a[where] if np.shape(a) == shape else np.broadcast_to(a, shape)[where]
-            for a in (s, c, f, sr, cn, cl)
-        )
+        mirror = np.where(lam > 0, -1.0, 1.0)  # -sense: -1 for a climbing station, reflected into descent
+        s, c, f, sr, cl = (take(a, where) for a in (s, c, f, sr, cl))
         ct_lift = cl * s  # C_L sin(phi), of these elements only
         t = t_all[where] if np.shape(t_all) == shape else s / c  # s / c of these elements, as computed above
-        lam_m = -sense * lam  # the reflected inflow ratio, < 0 (descent relative to the thrust)
-        t_m = -sense * t
+        lam_m = mirror * lam  # the reflected inflow ratio, < 0 (descent relative to the thrust)
+        t_m = mirror * t
         if problem.opts.swirl:
-            a = sr * ct_lift / (4.0 * f * c * c)  # torque balance: (1 - y) m(v) = a y^2
             y_mom, mom_ok = momentum_swirl_ratio(f, s, c, sr, ct_lift)  # 1 / (1 + q)
             v_mom = y_mom * t_m - lam_m
             candidate = ~mom_ok | (v_mom > -0.5 * lam_m)
         else:
-            a = None
             candidate = (t_m - lam_m) > -0.5 * lam_m
         if not candidate.any():
             return residual, None
         k = np.flatnonzero(candidate)
-        lam_m, s, c, f, sr, cn, t_m, sense = lam_m[k], s[k], c[k], f[k], sr[k], cn[k], t_m[k], sense[k]
+        pos = where[k]
+        lam_m, s, c, f, sr, ct_lift, t_m, mirror = (a[k] for a in (lam_m, s, c, f, sr, ct_lift, t_m, mirror))
         if problem.opts.swirl:
-            y, regular = _swirl_ratio(t_m, lam_m, a[k])
+            a = sr * ct_lift / (4.0 * f * c * c)  # torque balance: (1 - y) m(v) = a y^2
+            y, regular = _swirl_ratio(t_m, lam_m, a)
         else:
             y, regular = np.ones_like(t_m), np.ones(t_m.shape, dtype=bool)
         v_m = y * t_m - lam_m  # V_i' / (Omega r), reflected
         flux = _empirical_flux(v_m, lam_m)  # mass flux per area / (Omega r), >= 0
-        v = -sense * v_m  # V_i / (Omega r)
-        curve = sr * cn - problem.kappa * f * c * c * flux * v / (y * y)  # (errors ignored by solve)
+        v = mirror * v_m  # V_i / (Omega r)
+        curve = sr * take(cn, pos) - problem.kappa * f * c * c * flux * v / (y * y)  # (errors ignored by solve)
         residual = np.array(residual, dtype=float, copy=True).reshape(shape)
-        pos = where[k]
         residual[pos] = np.where(regular, curve, residual[pos])
         empirical = regular & (v_m > -0.5 * lam_m)
         return residual, (pos, y, empirical, regular)

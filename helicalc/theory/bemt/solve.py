@@ -176,18 +176,20 @@ def _bracket(prob, idx, phi0, r0, far_end):
             break
         sub = block[:, live]
         valid = np.isfinite(sub)
-        # past its first sign change an element is sampled every _FLAG_STRIDE steps only (for the
-        # flag: the root is already bracketed)
-        on_stride = np.abs(sub / (_FLAG_STRIDE * _SEARCH_STEP) - np.round(sub / (_FLAG_STRIDE * _SEARCH_STEP))) < 1e-6
-        valid &= ~found[live][None, :] | (on_stride & (sub <= reach[live][None, :])) | (sub > _SEARCH_WINDOW)
+        hit0 = found[live]
+        if hit0.any():  # past its first sign change an element is sampled every _FLAG_STRIDE steps
+            # only (for the flag: the root is already bracketed)
+            strides = sub / (_FLAG_STRIDE * _SEARCH_STEP)
+            on_stride = np.abs(strides - np.round(strides)) < 1e-6
+            valid &= ~hit0[None, :] | (on_stride & (sub <= reach[live][None, :])) | (sub > _SEARCH_WINDOW)
         trial = phi0[live][None, :] + direction[live][None, :] * np.where(valid, sub, 0.0)
         rows, cols = np.nonzero(valid)
         values = np.full(sub.shape, np.nan)
-        values[rows, cols] = prob.residual(trial[rows, cols], idx[live][cols])
+        if rows.size:
+            values[rows, cols] = prob.residual(trial[rows, cols], idx[live][cols])
         # the samples of the stage in order, per element, as whole-block operations: R at the last
         # sample taken before each one (the previous stage's last, or phi0), the sign changes, the
         # first of them where none was found before
-        hit0 = found[live]
         rows_k = np.arange(1, sub.shape[0] + 1)[:, None]
         last = np.maximum.accumulate(np.where(valid, rows_k, 0), axis=0)  # last valid row + 1 up to k
         before = np.vstack((np.zeros((1, live.size), dtype=last.dtype), last[:-1]))  # ... before k
@@ -261,10 +263,13 @@ def _first_guess(prob, phi0, evaluated):
     sa = prob.sigma_r * a
     theta = prob.theta
     kappa, lam = prob.kappa, prob.lam
-    guess = 2.0 * sa * theta / ((sa - kappa * lam) + np.sqrt((sa - kappa * lam) ** 2 + 4.0 * kappa * sa * theta))
+    two_sa_theta = 2.0 * sa * theta
+    linear = sa - prob.kappa_lam  # sa - kappa lam (prob.kappa_lam: the same product)
+    guess = two_sa_theta / (linear + np.sqrt(linear**2 + 4.0 * kappa * sa * theta))
     f = prob.loss(np.abs(np.sin(guess)), ALL)
     kf = kappa * f
-    guess = 2.0 * sa * theta / ((sa - kf * lam) + np.sqrt((sa - kf * lam) ** 2 + 4.0 * kf * sa * theta))
+    linear = sa - kf * lam
+    guess = two_sa_theta / (linear + np.sqrt(linear**2 + 4.0 * kf * sa * theta))
     valid = (positive & (guess > phi0)) | (negative & (guess < phi0) & (guess > 0))
     return np.where(valid & np.isfinite(guess), guess, np.nan)
 
