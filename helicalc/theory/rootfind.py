@@ -93,7 +93,9 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
     for iteration in range(1, max_iterations + 1):
         if idx.size == 0:
             break
-        xt = a + t * (b - a)
+        xt = b - a  # a + t (b - a), in place
+        xt *= t
+        xt += a
         ft = np.asarray(f(xt, idx), dtype=float)
         # the sign test of the bracket; an exact zero or a NaN ends the element below anyway
         same = (ft > 0) == (fa > 0)
@@ -102,7 +104,10 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         fa = ft
 
         xm, fm = _select(np.abs(fa) < np.abs(fb), (a, b), (fa, fb))
-        tlim = (rtol * np.abs(xm) + xtol) / np.abs(b - c)  # the tolerance over the bracket's width
+        tlim = np.abs(xm)  # (rtol |xm| + xtol) / |b - c|, the tolerance over the bracket's width, in place
+        tlim *= rtol
+        tlim += xtol
+        tlim /= np.abs(b - c)
         finite = np.isfinite(ft)
         done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
         if done.any():
@@ -121,8 +126,18 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         use_iqi = (ph * ph < xi) & ((1.0 - ph) ** 2 < 1.0 - xi)
         # Scherer's fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (fc - fb)
         # with the differences above: each sign change cancels exactly (IEEE rounding is symmetric), and
-        # where a difference is zero use_iqi is False
-        t_iqi = fa / fab * fc / fcb - (c - a) / ab * fa / (fc - fa) * fb / fcb
+        # where a difference is zero use_iqi is False. fa / fab * fc / fcb - (c - a) / ab * fa / (fc - fa)
+        # * fb / fcb, in place in that order:
+        t_iqi = fa / fab
+        t_iqi *= fc
+        t_iqi /= fcb
+        second = c - a
+        second /= ab
+        second *= fa
+        second /= fc - fa
+        second *= fb
+        second /= fcb
+        t_iqi -= second
         t, = _select(use_iqi, (t_iqi, 0.5))
         t = np.minimum(np.maximum(t, tlim), 1.0 - tlim)  # np.clip's numbers, without its wrapper
 

@@ -291,6 +291,8 @@ _ATTACHED = 0.02  # [-] secant lift slopes at alpha and alpha / 2 this close: at
 _GUESS_BRACKET = (0.93, 1.08)  # [-] of the way from phi0 to the first guess: the starting bracket
 # (the estimate is within 0.5 % for nine stations in ten and 4 % for all in hover and climb; a
 # narrower bracket saves no root-finder iteration: measured)
+_JOINED_ENDS = 2048  # [-] up to this many elements both ends of their brackets are evaluated in one
+# residual call (fewer calls); above it in one call per end, on arrays half the size (measured)
 
 
 def _solve_block(rotor, grid, opts):
@@ -312,8 +314,12 @@ def _solve_block(rotor, grid, opts):
         step = guess[g] - phi0_g
         lo = phi0_g + near * step  # the near end (towards phi0), then the far one (np.clip's numbers)
         hi = np.minimum(np.maximum(phi0_g + far * step, -_PHI_LIMIT), _PHI_LIMIT)
-        both = prob.residual(np.concatenate((lo, hi)), np.concatenate((g, g)))
-        r_lo, r_hi = both[:g.size], both[g.size:]
+        if g.size <= _JOINED_ENDS:  # both ends in one residual call
+            both = prob.residual(np.concatenate((lo, hi)), np.concatenate((g, g)))
+            r_lo, r_hi = both[:g.size], both[g.size:]
+        else:  # one call per end (every element: views, not gathers)
+            at = ALL if g.size == n else g
+            r_lo, r_hi = prob.residual(lo, at), prob.residual(hi, at)
         sign0 = np.sign(r0[g])
         bracketed = (sign0 * r_lo > 0) & (sign0 * r_hi < 0)
     if g.size == n and bracketed.all():  # every element: the brackets, ascending
