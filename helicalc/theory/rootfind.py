@@ -85,10 +85,18 @@ def find_roots(
                         max_iterations)
 
 
+_DROP_SHARE = 0.25  # [-] finished elements are dropped from _iterate's arrays once they are this share
+# of them; until then they are carried along, frozen at their last point (dropping copies every array
+# and turns the next evaluation's views into gathers; carrying costs their share of an evaluation)
+
+
 def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rtol, ftol, max_iterations):
-    """Chandrupatla's iterations on the running elements idx (find_roots)."""
+    """Chandrupatla's iterations on the running elements idx (find_roots). An element that has
+    finished is carried along (finished: its mask) until _DROP_SHARE of the elements have, its
+    trial point its newest estimate a again (t = 0), its answer kept as it was when it finished."""
     t = np.minimum(np.maximum(fa / (fa - fb), 0.01), 0.99)  # np.clip's numbers, without its wrapper
     t = np.where(np.isfinite(t), t, 0.5)
+    finished = None  # the elements of the arrays that have finished, when any is carried
 
     for iteration in range(1, max_iterations + 1):
         if idx.size == 0:
@@ -110,15 +118,20 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         tlim /= np.abs(b - c)
         finite = np.isfinite(ft)
         done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
+        if finished is not None:
+            done &= ~finished
         if done.any():
-            finished = idx[done]
-            x_out[finished] = xm[done]
-            converged[finished] = finite[done]
-            iterations[finished] = iteration
-            keep = ~done
-            idx, a, b, c, fa, fb, fc, tlim = (v[keep] for v in (idx, a, b, c, fa, fb, fc, tlim))
-            if idx.size == 0:
-                break
+            ended = idx[done]
+            x_out[ended] = xm[done]
+            converged[ended] = finite[done]
+            iterations[ended] = iteration
+            finished = done if finished is None else finished | done
+            if np.count_nonzero(finished) >= _DROP_SHARE * finished.size:
+                keep = ~finished
+                idx, a, b, c, fa, fb, fc, tlim = (v[keep] for v in (idx, a, b, c, fa, fb, fc, tlim))
+                finished = None
+                if idx.size == 0:
+                    break
 
         ab, fab, fcb = a - b, fa - fb, fc - fb
         xi = ab / (c - b)
@@ -140,7 +153,12 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         t_iqi -= second
         t, = _select(use_iqi, (t_iqi, 0.5))
         t = np.minimum(np.maximum(t, tlim), 1.0 - tlim)  # np.clip's numbers, without its wrapper
+        if finished is not None:
+            t[finished] = 0.0
 
+    if finished is not None:
+        keep = ~finished
+        idx, a, b, fa, fb = (v[keep] for v in (idx, a, b, fa, fb))
     if idx.size:  # ran out of iterations: report the best point, unconverged
         x_out[idx] = np.where(np.abs(fa) < np.abs(fb), a, b)
         iterations[idx] = max_iterations

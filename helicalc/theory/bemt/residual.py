@@ -82,42 +82,37 @@ class ElementProblem:
             return self.polar.coefficients(alpha, mach, self.grid.reynolds[i])
         return self.polar.coefficients(alpha, mach)
 
-    def evaluate(self, phi, i):
+    def evaluate(self, phi, i, loads=True):
         """Residual and the quantities behind it at inflow angles phi [rad] for elements i.
 
         Returns residual, s = sin(phi), c = cos(phi), f, alpha, mach, cl, cd, cn, ct
         and the inflow model's extra (for the descent stations on the empirical curve: positions in i,
         U_t / (Omega r), whether the curve applies, whether the swirl balance was
-        solved; None when no element of i uses it).
+        solved; None when no element of i uses it). loads=False: without the quantities only
+        the loads need (ct None, and mach None when the polar does not use it).
         """
         s, c = np.sin(phi), np.cos(phi)
         abs_s = np.abs(s)
         f = self.loss(abs_s, i)
         alpha = self.theta[i] - phi
-        mach = np.maximum(c, 1e-12)  # the polar's Mach number, omega_r / (max(c, 1e-12) sound), in place
-        mach *= self.sound[i]
-        np.divide(self.omega_r[i], mach, out=mach)
+        mach = ct = None
+        if loads or self.uses_mach:
+            mach = np.maximum(c, 1e-12)  # the polar's Mach number, omega_r / (max(c, 1e-12) sound), in place
+            mach *= self.sound[i]
+            np.divide(self.omega_r[i], mach, out=mach)
         cl, cd = self.section(alpha, mach, i)
         cn = cl * c  # cl c - cd s and cl s + cd c, in place
         cn -= cd * s
-        ct = cl * s
-        ct += cd * c
+        if loads:
+            ct = cl * s
+            ct += cd * c
         residual, extra = self.inflow.residual(self, i, s, c, abs_s, f, cl, cn)
         return residual, s, c, f, alpha, mach, cl, cd, cn, ct, extra
 
     def residual(self, phi, i):
-        """R(phi) [-] of elements i at inflow angles phi [rad]: evaluate's first value, by the
-        same operations, without the quantities only the loads need (C_t, and the Mach number
-        when the polar does not use it)."""
-        s, c = np.sin(phi), np.cos(phi)
-        abs_s = np.abs(s)
-        f = self.loss(abs_s, i)
-        alpha = self.theta[i] - phi
-        mach = self.omega_r[i] / (np.maximum(c, 1e-12) * self.sound[i]) if self.uses_mach else None
-        cl, cd = self.section(alpha, mach, i)
-        cn = cl * c
-        cn -= cd * s
-        return self.inflow.residual(self, i, s, c, abs_s, f, cl, cn)[0]
+        """R(phi) [-] of elements i at inflow angles phi [rad]: evaluate's first value, without
+        the quantities only the loads need."""
+        return self.evaluate(phi, i, loads=False)[0]
 
 
 def element_loads(problem: ElementProblem, rotor, phi, s, c, f, cl, cd, cn, ct, extra):

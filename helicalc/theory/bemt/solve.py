@@ -301,7 +301,7 @@ def _solve_block(rotor, grid, opts):
     prob = ElementProblem(rotor, grid, opts)
     n = grid.size
     phi0 = np.arctan2(prob.vz, prob.omega_r)
-    at_phi0 = prob.evaluate(phi0, ALL)
+    at_phi0 = prob.evaluate(phi0, ALL, loads=False)
     r0 = at_phi0[0]
     far_end = np.where(r0 >= 0, _PHI_LIMIT, -_PHI_LIMIT)
     # 1. a narrow bracket around the small-angle estimate (climb and hover, positive thrust)
