@@ -105,23 +105,33 @@ class AnnulusMomentum:
         f [-], C_L and C_n [-]; and the descent extra (or None): the module docstring's
         residual, with the empirical curve where annulus momentum has no valid solution."""
         sr = problem.sigma_r[i]
-        axial = f * c * abs_s
-        if problem.opts.swirl:
-            axial = axial + problem.quarter_sigma_r[i] * cl * s  # swirl from the bound circulation (lift) only
-        residual = sr * cn - problem.kappa * f * s * abs_s + problem.kappa_lam[i] * axial
+        # sr * cn - kappa * f * s * abs_s + kappa_lam * (f * c * abs_s [+ quarter_sigma_r * cl * s]),
+        # evaluated in place in that order: the same numbers without the temporaries
+        axial = f * c
+        axial *= abs_s
+        if problem.opts.swirl:  # swirl from the bound circulation (lift) only
+            lift = problem.quarter_sigma_r[i] * cl
+            lift *= s
+            axial += lift
+        momentum = problem.kappa * f
+        momentum *= s
+        momentum *= abs_s
+        residual = sr * cn
+        residual -= momentum
+        axial *= problem.kappa_lam[i]
+        residual += axial
         extra = None
         if problem.any_axial_motion:
-            residual, extra = self._empirical(problem, residual, i, s, c, f, sr, cn, cl * s)
+            residual, extra = self._empirical(problem, residual, i, s, c, f, sr, cn, cl)
         return residual, extra
 
-    def tangential_velocity(self, problem, phi, f, cl, extra):
-        """U_t = Omega r - w [m/s] of every element at its root phi [rad], with regular
-        (the torque balance has a solution) and empirical (the element is on the
-        vortex-ring curve) flags."""
+    def tangential_velocity(self, problem, phi, s, c, f, cl, extra):
+        """U_t = Omega r - w [m/s] of every element at its root phi [rad] (s, c: its sine and
+        cosine), with regular (the torque balance has a solution) and empirical (the element
+        is on the vortex-ring curve) flags."""
         n = phi.size
         if problem.opts.swirl:
-            s = np.sin(phi)
-            y, regular = momentum_swirl_ratio(f, s, np.cos(phi), problem.sigma_r, cl * s)
+            y, regular = momentum_swirl_ratio(f, s, c, problem.sigma_r, cl * s)
             u_t = y * problem.omega_r
         else:
             regular = np.ones(n, dtype=bool)
@@ -134,7 +144,7 @@ class AnnulusMomentum:
             empirical[pos] = on_curve
         return u_t, regular, empirical
 
-    def _empirical(self, problem, residual, i, s, c, f, sr, cn, ct_lift):
+    def _empirical(self, problem, residual, i, s, c, f, sr, cn, cl):
         """Replace the annulus momentum relation by the empirical curve where it has no
         valid solution (module docstring, "Descent" and "Negative thrust in climb"): stations
         in descent whose momentum-theory solution at phi has V_i > -V_z / 2, and climbing
@@ -150,38 +160,38 @@ class AnnulusMomentum:
         moving = descent | (climb & (t_all < lam_all))
         if not moving.any():
             return residual, None
+        def take(a, at):  # the full arrays indexed directly, scalars broadcast first
+            return a[at] if np.shape(a) == shape else np.broadcast_to(a, shape)[at]
+
         where = np.flatnonzero(moving)
         lam = lam_all[where]
-        sense = np.where(lam > 0, 1.0, -1.0)  # +1: a climbing station, reflected into descent
-        s, c, f, sr, cn, ct_lift = (  # (the full arrays indexed directly, scalars broadcast first)
-            a[where] if np.shape(a) == shape else np.broadcast_to(a, shape)[where]
-            for a in (s, c, f, sr, cn, ct_lift)
-        )
+        mirror = np.where(lam > 0, -1.0, 1.0)  # -sense: -1 for a climbing station, reflected into descent
+        s, c, f, sr, cl = (take(a, where) for a in (s, c, f, sr, cl))
+        ct_lift = cl * s  # C_L sin(phi), of these elements only
         t = t_all[where] if np.shape(t_all) == shape else s / c  # s / c of these elements, as computed above
-        lam_m = -sense * lam  # the reflected inflow ratio, < 0 (descent relative to the thrust)
-        t_m = -sense * t
+        lam_m = mirror * lam  # the reflected inflow ratio, < 0 (descent relative to the thrust)
+        t_m = mirror * t
         if problem.opts.swirl:
-            a = sr * ct_lift / (4.0 * f * c * c)  # torque balance: (1 - y) m(v) = a y^2
             y_mom, mom_ok = momentum_swirl_ratio(f, s, c, sr, ct_lift)  # 1 / (1 + q)
             v_mom = y_mom * t_m - lam_m
             candidate = ~mom_ok | (v_mom > -0.5 * lam_m)
         else:
-            a = None
             candidate = (t_m - lam_m) > -0.5 * lam_m
         if not candidate.any():
             return residual, None
         k = np.flatnonzero(candidate)
-        lam_m, s, c, f, sr, cn, t_m, sense = lam_m[k], s[k], c[k], f[k], sr[k], cn[k], t_m[k], sense[k]
+        pos = where[k]
+        lam_m, s, c, f, sr, ct_lift, t_m, mirror = (a[k] for a in (lam_m, s, c, f, sr, ct_lift, t_m, mirror))
         if problem.opts.swirl:
-            y, regular = _swirl_ratio(t_m, lam_m, a[k])
+            a = sr * ct_lift / (4.0 * f * c * c)  # torque balance: (1 - y) m(v) = a y^2
+            y, regular = _swirl_ratio(t_m, lam_m, a)
         else:
             y, regular = np.ones_like(t_m), np.ones(t_m.shape, dtype=bool)
         v_m = y * t_m - lam_m  # V_i' / (Omega r), reflected
         flux = _empirical_flux(v_m, lam_m)  # mass flux per area / (Omega r), >= 0
-        v = -sense * v_m  # V_i / (Omega r)
-        curve = sr * cn - problem.kappa * f * c * c * flux * v / (y * y)  # (errors ignored by solve)
+        v = mirror * v_m  # V_i / (Omega r)
+        curve = sr * take(cn, pos) - problem.kappa * f * c * c * flux * v / (y * y)  # (errors ignored by solve)
         residual = np.array(residual, dtype=float, copy=True).reshape(shape)
-        pos = where[k]
         residual[pos] = np.where(regular, curve, residual[pos])
         empirical = regular & (v_m > -0.5 * lam_m)
         return residual, (pos, y, empirical, regular)
@@ -193,10 +203,12 @@ def momentum_swirl_ratio(f, s, c, sigma_r, ct_lift):
     for loss factor f, s = sin(phi), c = cos(phi), local solidity sigma_r and
     ct_lift = C_L sin(phi) [-]. Returns the ratio and regular (1 + q > 0); NaN where not
     regular. Finite at phi = 0, where q = 0: no circulation-borne swirl without a sign of flow."""
-    ratio = sigma_r * ct_lift / np.where(s == 0, 1.0, np.abs(s))
-    denominator = 4.0 * f * c + np.where(s == 0, 0.0, ratio)
+    zero = s == 0
+    ratio = sigma_r * ct_lift / np.where(zero, 1.0, np.abs(s))
+    four_fc = 4.0 * f * c
+    denominator = four_fc + np.where(zero, 0.0, ratio)
     regular = denominator > 0
-    y = np.where(regular, 4.0 * f * c / denominator, np.nan)  # (division errors ignored by solve)
+    y = np.where(regular, four_fc / denominator, np.nan)  # (division errors ignored by solve)
     return y, regular
 
 
@@ -222,7 +234,8 @@ def _swirl_ratio(t, lam, a):
     def g(y, k):
         if k.size == t.size:  # find_roots' indices ascend: all of them are every element (a view)
             k = slice(None)
-        return (1.0 - y) * _empirical_flux(y * t[k] - lam[k], lam[k]) - a[k] * y * y
+        lam_k = lam[k]
+        return (1.0 - y) * _empirical_flux(y * t[k] - lam_k, lam_k) - a[k] * y * y
 
     every = np.arange(t.size)
     lo = np.where(a >= 0, 0.0, 1.0)

@@ -53,6 +53,7 @@ def find_roots(
     of Chandrupatla's paper, which saves steps when the root sits near one end.
     """
     lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
     n = lower.size
     x_out = np.full(n, np.nan)
     converged = np.zeros(n, dtype=bool)
@@ -63,66 +64,113 @@ def find_roots(
     valid = np.isfinite(f_lower) & np.isfinite(f_upper) & (np.sign(f_lower) * np.sign(f_upper) <= 0)
     exact_lower = valid & (f_lower == 0)
     exact_upper = valid & (f_upper == 0) & ~exact_lower
-    x_out[exact_lower] = lower[exact_lower]
-    x_out[exact_upper] = np.asarray(upper, dtype=float)[exact_upper]
-    converged[exact_lower | exact_upper] = True
+    exact = exact_lower | exact_upper
+    if exact.any():
+        x_out[exact_lower] = lower[exact_lower]
+        x_out[exact_upper] = upper[exact_upper]
+        converged[exact] = True
 
-    idx = np.flatnonzero(valid & ~(exact_lower | exact_upper))
-    # Scherer's naming: a newest estimate, b the bracket's other end, c the one before.
-    b = lower[idx]  # fancy indexing copies
-    fb = f_lower[idx]
-    a = np.asarray(upper, dtype=float)[idx]
-    fa = f_upper[idx]
+    # Scherer's naming: a newest estimate, b the bracket's other end, c the one before (_iterate
+    # writes into none of them, so where every bracket runs they are the arrays given, not copies)
+    running = valid & ~exact
+    if running.all():
+        idx = np.arange(n)
+        b, fb, a, fa = lower, f_lower, upper, f_upper
+    else:
+        idx = np.flatnonzero(running)
+        b, fb, a, fa = lower[idx], f_lower[idx], upper[idx], f_upper[idx]
     c, fc = a, fa  # replaced in the first iteration
     with np.errstate(divide="ignore", invalid="ignore"):  # once for the whole loop: it is not free
         return _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rtol, ftol,
                         max_iterations)
 
 
+_DROP_SHARE = 0.25  # [-] finished elements are dropped from _iterate's arrays once they are this share
+# of them; until then they are carried along, frozen at their last point (dropping copies every array
+# and turns the next evaluation's views into gathers; carrying costs their share of an evaluation)
+
+
 def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rtol, ftol, max_iterations):
-    """Chandrupatla's iterations on the running elements idx (find_roots)."""
-    t = np.clip(fa / (fa - fb), 0.01, 0.99)
+    """Chandrupatla's iterations on the running elements idx (find_roots). An element that has
+    finished is carried along (finished: its mask) until _DROP_SHARE of the elements have, its
+    trial point its newest estimate a again (t = 0), its answer kept as it was when it finished."""
+    t = np.minimum(np.maximum(fa / (fa - fb), 0.01), 0.99)  # np.clip's numbers, without its wrapper
     t = np.where(np.isfinite(t), t, 0.5)
+    finished = None  # the elements of the arrays that have finished, when any is carried
 
     for iteration in range(1, max_iterations + 1):
         if idx.size == 0:
             break
-        xt = a + t * (b - a)
+        xt = b - a  # a + t (b - a), in place
+        xt *= t
+        xt += a
         ft = np.asarray(f(xt, idx), dtype=float)
         # the sign test of the bracket; an exact zero or a NaN ends the element below anyway
         same = (ft > 0) == (fa > 0)
-        c = np.where(same, a, b)
-        fc = np.where(same, fa, fb)
-        b = np.where(same, b, a)
-        fb = np.where(same, fb, fa)
+        c, fc, b, fb = _select(same, (a, b), (fa, fb), (b, a), (fb, fa))
         a = xt
         fa = ft
 
-        a_smaller = np.abs(fa) < np.abs(fb)
-        xm = np.where(a_smaller, a, b)
-        fm = np.where(a_smaller, fa, fb)
-        tol = rtol * np.abs(xm) + xtol
-        width = np.abs(b - c)
-        tlim = tol / width
-        done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~np.isfinite(ft)
+        xm, fm = _select(np.abs(fa) < np.abs(fb), (a, b), (fa, fb))
+        tlim = np.abs(xm)  # (rtol |xm| + xtol) / |b - c|, the tolerance over the bracket's width, in place
+        tlim *= rtol
+        tlim += xtol
+        tlim /= np.abs(b - c)
+        finite = np.isfinite(ft)
+        done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
+        if finished is not None:
+            done &= ~finished
         if done.any():
-            finished = idx[done]
-            x_out[finished] = xm[done]
-            converged[finished] = np.isfinite(ft[done])
-            iterations[finished] = iteration
-            keep = ~done
-            idx, a, b, c, fa, fb, fc, tlim = (v[keep] for v in (idx, a, b, c, fa, fb, fc, tlim))
-            if idx.size == 0:
-                break
+            ended = idx[done]
+            x_out[ended] = xm[done]
+            converged[ended] = finite[done]
+            iterations[ended] = iteration
+            finished = done if finished is None else finished | done
+            if np.count_nonzero(finished) >= _DROP_SHARE * finished.size:
+                keep = ~finished
+                idx, a, b, c, fa, fb, fc, tlim = (v[keep] for v in (idx, a, b, c, fa, fb, fc, tlim))
+                finished = None
+                if idx.size == 0:
+                    break
 
-        xi = (a - b) / (c - b)
-        ph = (fa - fb) / (fc - fb)
+        ab, fab, fcb = a - b, fa - fb, fc - fb
+        xi = ab / (c - b)
+        ph = fab / fcb
         use_iqi = (ph * ph < xi) & ((1.0 - ph) ** 2 < 1.0 - xi)
-        t_iqi = fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (fc - fb)
-        t = np.where(use_iqi, t_iqi, 0.5)
+        # Scherer's fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (fc - fb)
+        # with the differences above: each sign change cancels exactly (IEEE rounding is symmetric), and
+        # where a difference is zero use_iqi is False. fa / fab * fc / fcb - (c - a) / ab * fa / (fc - fa)
+        # * fb / fcb, in place in that order:
+        t_iqi = fa / fab
+        t_iqi *= fc
+        t_iqi /= fcb
+        second = c - a
+        second /= ab
+        second *= fa
+        second /= fc - fa
+        second *= fb
+        second /= fcb
+        t_iqi -= second
+        t, = _select(use_iqi, (t_iqi, 0.5))
         t = np.minimum(np.maximum(t, tlim), 1.0 - tlim)  # np.clip's numbers, without its wrapper
+        if finished is not None:
+            t[finished] = 0.0
 
+    if finished is not None:
+        keep = ~finished
+        idx, a, b, fa, fb = (v[keep] for v in (idx, a, b, fa, fb))
     if idx.size:  # ran out of iterations: report the best point, unconverged
         x_out[idx] = np.where(np.abs(fa) < np.abs(fb), a, b)
         iterations[idx] = max_iterations
     return RootResult(x=x_out, converged=converged, iterations=iterations)
+
+
+def _select(mask, *pairs):
+    """np.where(mask, x, y) for each pair (x, y); the xs or the ys themselves where mask is all True or
+    all False (the common case: every element of a block on the same branch), without the copies.
+    Nothing in _iterate writes into its arrays, so returning them as they are is safe."""
+    if mask.all():
+        return [x for x, _ in pairs]
+    if not mask.any():
+        return [y for _, y in pairs]
+    return [np.where(mask, x, y) for x, y in pairs]

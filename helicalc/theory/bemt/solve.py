@@ -176,18 +176,20 @@ def _bracket(prob, idx, phi0, r0, far_end):
             break
         sub = block[:, live]
         valid = np.isfinite(sub)
-        # past its first sign change an element is sampled every _FLAG_STRIDE steps only (for the
-        # flag: the root is already bracketed)
-        on_stride = np.abs(sub / (_FLAG_STRIDE * _SEARCH_STEP) - np.round(sub / (_FLAG_STRIDE * _SEARCH_STEP))) < 1e-6
-        valid &= ~found[live][None, :] | (on_stride & (sub <= reach[live][None, :])) | (sub > _SEARCH_WINDOW)
+        hit0 = found[live]
+        if hit0.any():  # past its first sign change an element is sampled every _FLAG_STRIDE steps
+            # only (for the flag: the root is already bracketed)
+            strides = sub / (_FLAG_STRIDE * _SEARCH_STEP)
+            on_stride = np.abs(strides - np.round(strides)) < 1e-6
+            valid &= ~hit0[None, :] | (on_stride & (sub <= reach[live][None, :])) | (sub > _SEARCH_WINDOW)
         trial = phi0[live][None, :] + direction[live][None, :] * np.where(valid, sub, 0.0)
         rows, cols = np.nonzero(valid)
         values = np.full(sub.shape, np.nan)
-        values[rows, cols] = prob.residual(trial[rows, cols], idx[live][cols])
+        if rows.size:
+            values[rows, cols] = prob.residual(trial[rows, cols], idx[live][cols])
         # the samples of the stage in order, per element, as whole-block operations: R at the last
         # sample taken before each one (the previous stage's last, or phi0), the sign changes, the
         # first of them where none was found before
-        hit0 = found[live]
         rows_k = np.arange(1, sub.shape[0] + 1)[:, None]
         last = np.maximum.accumulate(np.where(valid, rows_k, 0), axis=0)  # last valid row + 1 up to k
         before = np.vstack((np.zeros((1, live.size), dtype=last.dtype), last[:-1]))  # ... before k
@@ -250,7 +252,7 @@ def _first_guess(prob, phi0, evaluated):
     side with the induced flow, so R has no root between phi0 and the bracket, which then
     holds the first root from phi0 (the root rule) whenever it holds one. Only a starting
     bracket: where it does not bracket the root, the search from phi0 decides."""
-    _, _, alpha0, _, cl0, _, _, _, _ = evaluated
+    _, _, _, _, alpha0, _, cl0, _, _, _, _ = evaluated
     positive = (prob.lam >= 0) & (alpha0 > 1e-3) & (cl0 > 0)
     negative = (prob.lam > 0) & (alpha0 < -1e-3) & (cl0 < 0)
     if negative.any():
@@ -261,10 +263,13 @@ def _first_guess(prob, phi0, evaluated):
     sa = prob.sigma_r * a
     theta = prob.theta
     kappa, lam = prob.kappa, prob.lam
-    guess = 2.0 * sa * theta / ((sa - kappa * lam) + np.sqrt((sa - kappa * lam) ** 2 + 4.0 * kappa * sa * theta))
+    two_sa_theta = 2.0 * sa * theta
+    linear = sa - prob.kappa_lam  # sa - kappa lam (prob.kappa_lam: the same product)
+    guess = two_sa_theta / (linear + np.sqrt(linear**2 + 4.0 * kappa * sa * theta))
     f = prob.loss(np.abs(np.sin(guess)), ALL)
     kf = kappa * f
-    guess = 2.0 * sa * theta / ((sa - kf * lam) + np.sqrt((sa - kf * lam) ** 2 + 4.0 * kf * sa * theta))
+    linear = sa - kf * lam
+    guess = two_sa_theta / (linear + np.sqrt(linear**2 + 4.0 * kf * sa * theta))
     valid = (positive & (guess > phi0)) | (negative & (guess < phi0) & (guess > 0))
     return np.where(valid & np.isfinite(guess), guess, np.nan)
 
@@ -283,9 +288,11 @@ def _attached(prob, alpha, phi, i):
 _ATTACHED = 0.02  # [-] secant lift slopes at alpha and alpha / 2 this close: attached in between
 
 
-_GUESS_BRACKETS = ((0.93, 1.08),)  # [-] of the way from phi0 to the first guess: the starting
-# brackets, tried in turn (the estimate is within 0.5 % for nine stations in ten and 4 % for all
-# in hover and climb; a narrower first bracket saves no root-finder iteration: measured)
+_GUESS_BRACKET = (0.93, 1.08)  # [-] of the way from phi0 to the first guess: the starting bracket
+# (the estimate is within 0.5 % for nine stations in ten and 4 % for all in hover and climb; a
+# narrower bracket saves no root-finder iteration: measured)
+_JOINED_ENDS = 2048  # [-] up to this many elements both ends of their brackets are evaluated in one
+# residual call (fewer calls); above it in one call per end, on arrays half the size (measured)
 
 
 def _solve_block(rotor, grid, opts):
@@ -294,35 +301,34 @@ def _solve_block(rotor, grid, opts):
     prob = ElementProblem(rotor, grid, opts)
     n = grid.size
     phi0 = np.arctan2(prob.vz, prob.omega_r)
-    at_phi0 = prob.evaluate(phi0, ALL)
+    at_phi0 = prob.evaluate(phi0, ALL, loads=False)
     r0 = at_phi0[0]
     far_end = np.where(r0 >= 0, _PHI_LIMIT, -_PHI_LIMIT)
-    # 1. a narrow bracket around the small-angle estimate (climb and hover, positive thrust),
-    # then a wider one where the narrow one does not hold the root
+    # 1. a narrow bracket around the small-angle estimate (climb and hover, positive thrust)
     guess = _first_guess(prob, phi0, at_phi0)
     g = np.flatnonzero(np.isfinite(guess) & (r0 != 0))
     bracketed = None
     if g.size:
-        lo, hi, r_lo, r_hi = (np.empty(g.size) for _ in range(4))
-        bracketed = np.zeros(g.size, dtype=bool)
-        todo = np.arange(g.size)
-        for near, far in _GUESS_BRACKETS:
-            e = g[todo]
-            step = guess[e] - phi0[e]
-            lo_t = phi0[e] + near * step  # the near end (towards phi0), then the far one
-            hi_t = np.clip(phi0[e] + far * step, -_PHI_LIMIT, _PHI_LIMIT)
-            both = prob.residual(np.concatenate((lo_t, hi_t)), np.concatenate((e, e)))
-            lo[todo], hi[todo], r_lo[todo], r_hi[todo] = lo_t, hi_t, both[:e.size], both[e.size:]
-            sign0 = np.sign(r0[e])
-            ok = (sign0 * r_lo[todo] > 0) & (sign0 * r_hi[todo] < 0)
-            bracketed[todo] = ok
-            todo = todo[~ok]
-            if todo.size == 0:
-                break
+        near, far = _GUESS_BRACKET
+        phi0_g = phi0[g]
+        step = guess[g] - phi0_g
+        lo = phi0_g + near * step  # the near end (towards phi0), then the far one (np.clip's numbers)
+        hi = np.minimum(np.maximum(phi0_g + far * step, -_PHI_LIMIT), _PHI_LIMIT)
+        if g.size <= _JOINED_ENDS:  # both ends in one residual call
+            both = prob.residual(np.concatenate((lo, hi)), np.concatenate((g, g)))
+            r_lo, r_hi = both[:g.size], both[g.size:]
+        else:  # one call per end (every element: views, not gathers)
+            at = ALL if g.size == n else g
+            r_lo, r_hi = prob.residual(lo, at), prob.residual(hi, at)
+        sign0 = np.sign(r0[g])
+        bracketed = (sign0 * r_lo > 0) & (sign0 * r_hi < 0)
     if g.size == n and bracketed.all():  # every element: the brackets, ascending
         rising = lo < hi
-        lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
-        f_lower, f_upper = np.where(rising, r_lo, r_hi), np.where(rising, r_hi, r_lo)
+        if rising.all():  # (positive thrust everywhere, as in hover: the arrays as they are)
+            lower, upper, f_lower, f_upper = lo, hi, r_lo, r_hi
+        else:
+            lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
+            f_lower, f_upper = np.where(rising, r_lo, r_hi), np.where(rising, r_hi, r_lo)
         several = np.zeros(n, dtype=bool)
     else:
         near_x, near_f = phi0.copy(), r0.copy()
@@ -360,8 +366,8 @@ def _solve_block(rotor, grid, opts):
         max_iterations=opts.max_iterations,
     )
     phi = np.where(np.isfinite(root.x), root.x, 0.0)
-    residual, f, alpha, mach, cl, cd, cn, ct, extra = prob.evaluate(phi, ALL)
-    loads = element_loads(prob, rotor, phi, f, cl, cd, cn, ct, extra)
+    residual, s, c, f, alpha, mach, cl, cd, cn, ct, extra = prob.evaluate(phi, ALL)
+    loads = element_loads(prob, rotor, phi, s, c, f, cl, cd, cn, ct, extra)
     scale = prob.sigma_r * np.abs(cn) + prob.kappa
     ok = root.converged & loads["regular"] & (np.abs(residual) <= opts.residual_tolerance * scale)
     fields = {
