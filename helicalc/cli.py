@@ -392,10 +392,11 @@ def _app_for(args: list[str]) -> typer.Typer:
         one.registered_commands, one.registered_groups = commands, groups
         return one
 
+    name = args[0] if args else ""
+
     def named(info) -> bool:
         return (info.name or get_command_name(info.callback.__name__)) == name
 
-    name = args[0] if args else ""
     top_level = list(app.registered_commands)
     for group in app.registered_groups:
         group_name = solve_typer_info_defaults(group).name

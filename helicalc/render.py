@@ -511,13 +511,22 @@ def _console(stream=None):
     return Console(file=stream, highlight=False, soft_wrap=False, width=None if is_tty else 250)
 
 
+def _titled_console(title: str, stream=None):
+    """_console(stream), the title printed on it (its control characters escaped): the start of
+    every table helicalc prints."""
+    from rich.text import Text
+
+    console = _console(stream)
+    console.print(Text(_printable_lines(title)))
+    return console
+
+
 def print_quantity_table(title: str, row: dict, columns: Iterable[Column], stream=None) -> None:
     """A two-column (quantity, value, unit) table for one operating point."""
     from rich.table import Table
     from rich.text import Text
 
-    console = _console(stream)
-    console.print(Text(_printable_lines(title)))
+    console = _titled_console(title, stream)
     table = Table()
     table.add_column("quantity")
     table.add_column("value", justify="right")
@@ -548,11 +557,7 @@ def print_row_table(title: str, rows: list[dict], columns: Iterable[Column], str
                     group: str | None = None) -> None:
     """A table with one row per entry of rows; headers show label and unit. group: a key
     whose runs of equal values (a batch's rotors, by source) are set apart by a rule."""
-    from rich.text import Text
-
-    console = _console(stream)
-    console.print(Text(_printable_lines(title)))
-    console.print(_row_table(rows, list(columns), group))
+    _titled_console(title, stream).print(_row_table(rows, list(columns), group))
 
 
 TABLE_PAGE_ROWS = 1000  # [-] rows of one page of a long row table (RowTableWriter)
@@ -571,11 +576,8 @@ class RowTableWriter:
         self._console = None
 
     def _print_page(self, rows: list[dict]) -> None:
-        from rich.text import Text
-
         if self._console is None:
-            self._console = _console(self._stream)
-            self._console.print(Text(_printable_lines(self._title)))
+            self._console = _titled_console(self._title, self._stream)
         self._console.print(_row_table(rows, self._columns))
 
     def write(self, rows: list[dict]) -> None:
