@@ -708,3 +708,24 @@ def test_zero_thrust_keeps_the_profile_torque():
     expected = rotor.solidity * cd0 * (1 - x0**4) / 8
     assert with_swirl.performance.cq[0] == pytest.approx(expected, rel=5e-5)
     assert with_swirl.performance.cq[0] == pytest.approx(without.performance.cq[0], rel=1e-12)
+
+
+def test_grid_subset_and_join_keep_each_elements_parameters():
+    # the elements the search serves are solved on a grid of their own (bemt.solve): the subset
+    # and the join must carry every per-element parameter of the elements chosen, in order
+    from helicalc.rotor import stations_of
+    from helicalc.theory.bemt.grid import axial_grid, grid_subset, grids_joined
+
+    polar = LinearPolar(lift_slope=6.07, cl_max=1.2, cd0=0.0081)
+    rotor = Rotor.linear(2, 1.143, 0.19, 0.1905, 0.0, polar)
+    atm = isa(0.0)
+    cond = OperatingConditions.broadcast(np.radians([4.0, 8.0, 12.0]), [-3.0, 0.0, 5.0], 130.9, atm.density,
+                                         atm.speed_of_sound)
+    grid = axial_grid(stations_of(rotor, 10), cond, with_reynolds=True)
+    first, second = np.array([0, 7, 12, 29]), np.array([3, 4])
+    joined = grids_joined([grid_subset(grid, first), grid_subset(grid, second)])
+    both = np.concatenate((first, second))
+    assert joined.shape == (1, 1, both.size) and joined.size == both.size
+    for name, value in vars(grid).items():
+        if isinstance(value, np.ndarray):
+            assert np.array_equal(getattr(joined, name), value[both]), name

@@ -10,6 +10,7 @@ are kept small (a few hundred points) so that the module runs in seconds.
 
 from __future__ import annotations
 
+import importlib
 import math
 
 import numpy as np
@@ -189,11 +190,12 @@ def test_every_point_is_converged_with_finite_values_or_flagged(case, climb_rati
             assert len(sol.failed_stations[i]) > 0
 
 
-def test_the_answers_do_not_depend_on_the_block_size():
+def test_the_answers_do_not_depend_on_the_block_size(monkeypatch):
     # every element is solved on its own: the default blocks (about BLOCK_ELEMENTS elements,
-    # evened out over the points) and blocks of 7 points give the same numbers bit for bit,
-    # through climb with negative-thrust root stations (the search) and descent (the nested
-    # swirl solve of the empirical curve)
+    # evened out over the points), blocks of 7 points and one block of all the points give the
+    # same numbers bit for bit, through climb with negative-thrust root stations (the search,
+    # whose elements the solve gathers over the blocks when they are a few of each) and descent
+    # (the nested swirl solve of the empirical curve)
     polar = LinearPolar(lift_slope=6.07, cl_max=1.2, cd0=0.0081)
     rotor = Rotor.linear(2, 1.143, 0.19, 0.1905, 0.0, polar)
     atm = isa(0.0)
@@ -201,9 +203,24 @@ def test_the_answers_do_not_depend_on_the_block_size():
                                          atm.density, atm.speed_of_sound)
     default = BemtOptions(stations=100)
     assert default.chunk_points is None and default.block_points(301) < 301
+    solver = importlib.import_module("helicalc.theory.bemt.solve")
+    gathered = []
+    solve_deferred = solver._solve_deferred
+
+    def counted(rotor, opts, deferred, out):
+        gathered.append(sum(at.size for at, _ in deferred))
+        return solve_deferred(rotor, opts, deferred, out)
+
+    monkeypatch.setattr(solver, "_solve_deferred", counted)
     whole = solve(rotor, cond, default)
+    assert sum(gathered) > 0  # the climb blocks' search elements were solved together
     small = solve(rotor, cond, BemtOptions(stations=100, chunk_points=7))
-    for name in ("thrust_per_length", "torque_per_length", "inflow_angle", "swirl_velocity", "multiple_roots",
-                 "empirical", "converged"):
-        assert np.array_equal(getattr(whole.spanwise, name), getattr(small.spanwise, name), equal_nan=True), name
-    assert np.array_equal(whole.iterations, small.iterations)
+    gathered.clear()
+    single = solve(rotor, cond, BemtOptions(stations=100, chunk_points=301))
+    assert gathered == []  # one block: nothing to gather
+    for other in (small, single):
+        for name in ("thrust_per_length", "torque_per_length", "inflow_angle", "swirl_velocity", "multiple_roots",
+                     "empirical", "converged", "cl", "mach", "tip_loss_factor"):
+            assert np.array_equal(getattr(whole.spanwise, name), getattr(other.spanwise, name), equal_nan=True), name
+        assert np.array_equal(whole.iterations, other.iterations)
+        assert np.array_equal(whole.performance.thrust, other.performance.thrust, equal_nan=True)

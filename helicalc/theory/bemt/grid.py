@@ -120,3 +120,22 @@ def axial_grid(blade: BladeStations, conditions: OperatingConditions, with_reyno
         speed_of_sound=sound,
         reynolds=reynolds,
     )
+
+
+def grid_subset(grid: ElementGrid, elements) -> ElementGrid:
+    """The elements of grid at flat indices elements, as a grid of shape (1, 1, count): the
+    same per-element parameters (each element is an independent root problem, so a subset
+    solves to the same numbers)."""
+    values = {name: (value[elements] if isinstance(value, np.ndarray) else value)
+              for name, value in vars(grid).items()}
+    values["shape"] = (1, 1, int(np.size(elements)))
+    return ElementGrid(**values)
+
+
+def grids_joined(grids) -> ElementGrid:
+    """Several grids' elements one after another, as a grid of shape (1, 1, total count)."""
+    first = grids[0]
+    values = {name: (np.concatenate([getattr(g, name) for g in grids]) if isinstance(value, np.ndarray) else value)
+              for name, value in vars(first).items()}
+    values["shape"] = (1, 1, sum(g.size for g in grids))
+    return ElementGrid(**values)

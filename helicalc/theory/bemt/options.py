@@ -11,9 +11,10 @@ from helicalc.theory.inflow import AnnulusMomentum, inflow_model
 from helicalc.theory.losses import NoLoss, PrandtlLoss, loss_model
 
 CLASSICAL_CONTRACTION = float(1.0 / np.sqrt(2.0))  # [-] k with V_i_inf = 2 V_i (notes eq. 4.3, 5.1)
-BLOCK_ELEMENTS = 20480  # [-] elements per vectorised block by default (docs/performance.md: 200 points
-# of 100 stations; measured 12800 to 25600 fastest for 20 to 400 stations, where the arrays stay in
-# cache and the per-block costs of the search and the nested swirl solve are shared)
+BLOCK_ELEMENTS = 15360  # [-] elements per vectorised block by default (docs/performance.md: 143 points
+# of 100 stations in a 1000-point sweep; where the arrays stay in cache. The elements the search
+# solves are gathered over the blocks (bemt.solve), so its per-call costs do not set the size;
+# measured against 10240 to 20480 for 20 to 400 stations: within 3 %, fastest at 100 stations)
 
 
 @dataclass(frozen=True)

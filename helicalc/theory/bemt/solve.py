@@ -16,6 +16,10 @@ method for the blade element momentum equations with guaranteed convergence",
 A small-angle first guess gives the bracket directly where R is monotone
 between phi0 and it (_first_guess). The root is then found by Chandrupatla's
 bracketed method (helicalc.theory.rootfind), which never leaves its bracket.
+The search runs stage by stage, so on a few elements its cost is per call: where
+it serves a few elements of each block (a climb sweep's stalled root stations),
+those of several blocks are solved together. Every element is its own root
+problem, so how the elements are grouped does not change a bit of the answer.
 
 An element is converged when the bracket closed to the tolerance, the
 residual at the root is small (no jump was mistaken for a root) and the
@@ -31,9 +35,9 @@ import numpy as np
 
 from helicalc.results import OperatingConditions, RotorSolution
 from helicalc.rotor import Rotor, stations_of
-from helicalc.theory.bemt.grid import axial_grid
+from helicalc.theory.bemt.grid import axial_grid, grid_subset, grids_joined
 from helicalc.theory.bemt.integrate import integrate
-from helicalc.theory.bemt.options import BemtOptions
+from helicalc.theory.bemt.options import BLOCK_ELEMENTS, BemtOptions
 from helicalc.theory.bemt.residual import ElementProblem, element_loads
 from helicalc.theory.rootfind import find_roots
 
@@ -47,6 +51,9 @@ _LOSS_SAMPLES = np.array([0.25, 0.5, 1.0, 2.0, 4.0])  # [-] extra samples at the
 _STAGE_SAMPLES = 8  # [-] search samples evaluated per residual call
 _FLAG_STRIDE = 4  # [-] past the first sign change, every this many samples of the window (other roots: the flag)
 _FLAG_REACH = np.radians(8.0)  # [rad] ... for this far past it (the other roots met lie within 7 deg of the first)
+_DEFER_SHARE = 0.25  # [-] a block's search elements up to this share of it are solved with other blocks'
+# (solve; a climb sweep has a few per block, at the stalled root stations with negative thrust; a
+# descent block is all search and is solved as it is)
 
 def solve(
     rotor: Rotor,
@@ -78,29 +85,58 @@ def solve(
         raise ValueError("no operating points to solve")
     with_reynolds = bool(getattr(rotor.polar, "needs_reynolds", False))
     step = opts.block_points(total)
+    # with several blocks, each block's few search elements are solved with other blocks' (_solve_block),
+    # up to BLOCK_ELEMENTS of them at a time
+    defer_share = _DEFER_SHARE if step < total else 0.0
     # NaN and infinities are part of the algebra here (unconverged elements are NaN, the
     # bracket ends may divide by zero): one error state for the whole solve, the inner
     # functions set none (numpy's error-state switch costs microseconds per call)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         out = None
+        deferred, deferred_size = [], 0  # (flat element indices in the whole result, their grid)
         for start in range(0, total, step):
             stop = min(start + step, total)
-            part = _solve_block(rotor, axial_grid(blade, conditions.take(slice(start, stop)), with_reynolds), opts)
+            grid = axial_grid(blade, conditions.take(slice(start, stop)), with_reynolds)
+            part, solved, left = _solve_block(rotor, grid, opts, defer_share)
             if out is None:  # the whole result, allocated once and filled block by block
                 if stop == total:
                     out = part
                 else:
-                    out = ({k: np.empty((total,) + v.shape[1:], v.dtype) for k, v in part[0].items()},
-                           *(np.empty((total,) + v.shape[1:], v.dtype) for v in part[1:]))
+                    whole_shape = (total,) + grid.shape[1:]
+                    out = ({k: np.empty(whole_shape, v.dtype) for k, v in part[0].items()},
+                           *(np.empty(whole_shape, v.dtype) for v in part[1:]))
             if out is not part:
-                for key, value in part[0].items():
-                    out[0][key][start:stop] = value
-                for whole, value in zip(out[1:], part[1:]):
-                    whole[start:stop] = value
+                if solved is None:  # every element of the block
+                    for key, value in part[0].items():
+                        out[0][key][start:stop] = value
+                    for whole, value in zip(out[1:], part[1:]):
+                        whole[start:stop] = value
+                else:  # the elements solved (flat indices in the block); the others below
+                    for key, value in part[0].items():
+                        out[0][key][start:stop].reshape(-1)[solved] = value.ravel()
+                    for whole, value in zip(out[1:], part[1:]):
+                        whole[start:stop].reshape(-1)[solved] = value.ravel()
+            if left is not None:
+                deferred.append((start * (grid.size // (stop - start)) + left, grid_subset(grid, left)))
+                deferred_size += left.size
+            if deferred and (deferred_size >= BLOCK_ELEMENTS or stop == total):
+                _solve_deferred(rotor, opts, deferred, out)
+                deferred, deferred_size = [], 0
             if progress is not None:
                 progress(stop, total)
         fields, ok, iterations, empirical, several = out
         return integrate(rotor, blade, conditions, fields, ok, iterations, empirical, several)
+
+
+def _solve_deferred(rotor, opts, deferred, out):
+    """Solve the elements _solve_block left, of several blocks, as one grid (grids_joined), and
+    write them into the whole result out at their flat indices."""
+    elements = np.concatenate([at for at, _ in deferred])
+    part, _, _ = _solve_block(rotor, grids_joined([grid for _, grid in deferred]), opts)
+    for key, value in part[0].items():
+        out[0][key].reshape(-1)[elements] = value.ravel()
+    for whole, value in zip(out[1:], part[1:]):
+        whole.reshape(-1)[elements] = value.ravel()
 
 
 def solve_blocks(rotor: Rotor, conditions: OperatingConditions, options: BemtOptions | None = None,
@@ -125,21 +161,33 @@ def _search_offsets(prob, idx, phi0, span):
     g, a feature narrower than the step); then the fractions _SEARCH_TAIL of the way to the
     far end (the last one the far end itself)."""
     reach = np.abs(span)
-    direction = np.sign(span)
     fine = _SEARCH_STEP * np.arange(1, int(round(_SEARCH_WINDOW / _SEARCH_STEP)) + 1)
     parts = [np.where(fine[:, None] < reach[None, :], fine[:, None], np.nan)]
+    tail = np.array(_SEARCH_TAIL)[:, None] * reach[None, :]
+    tail[:-1] = np.where(tail[:-1] > _SEARCH_WINDOW, tail[:-1], np.nan)
+    parts.append(tail)
+    # in that order (fine, tail) the samples are already ascending where every one applies; the
+    # loss samples (NaN but where a loss constant is small) after them; sorted where needed
+    unsorted = ~(reach > fine[-1]) | ~(tail[0] > _SEARCH_WINDOW)
     for constant in (prob.tip_constant, prob.root_constant):
         if constant is None:
             continue
         g = constant[idx]
-        angles = np.concatenate((_LOSS_SAMPLES, -_LOSS_SAMPLES))[:, None] * g[None, :]
-        offset = direction[None, :] * (angles - phi0[None, :])
-        usable = (g[None, :] < 2.0 * _SEARCH_STEP) & (offset > 0) & (offset < np.minimum(reach, _SEARCH_WINDOW))
-        parts.append(np.where(usable, offset, np.nan))
-    tail = np.array(_SEARCH_TAIL)[:, None] * reach[None, :]
-    tail[:-1] = np.where(tail[:-1] > _SEARCH_WINDOW, tail[:-1], np.nan)
-    parts.append(tail)
-    return np.sort(np.concatenate(parts), axis=0)  # NaN sorts last
+        small = np.flatnonzero(g < 2.0 * _SEARCH_STEP)
+        loss = np.full((2 * _LOSS_SAMPLES.size, idx.size), np.nan)
+        parts.append(loss)
+        if small.size == 0:
+            continue
+        angles = np.concatenate((_LOSS_SAMPLES, -_LOSS_SAMPLES))[:, None] * g[None, small]
+        offset = np.sign(span[small])[None, :] * (angles - phi0[None, small])
+        usable = (offset > 0) & (offset < np.minimum(reach[small], _SEARCH_WINDOW))
+        loss[:, small] = np.where(usable, offset, np.nan)
+        unsorted[small] |= usable.any(axis=0)
+    offsets = np.concatenate(parts)
+    if unsorted.any():
+        k = np.flatnonzero(unsorted)
+        offsets[:, k] = np.sort(offsets[:, k], axis=0)  # NaN sorts last
+    return offsets
 
 
 def _bracket(prob, idx, phi0, r0, far_end):
@@ -295,9 +343,19 @@ _JOINED_ENDS = 2048  # [-] up to this many elements both ends of their brackets 
 # residual call (fewer calls); above it in one call per end, on arrays half the size (measured)
 
 
-def _solve_block(rotor, grid, opts):
-    """Elements of one block of points: (element fields, converged, iterations, empirical,
-    multiple roots), each of the grid's shape (points, azimuths, stations)."""
+def _solve_block(rotor, grid, opts, defer_share=0.0):
+    """Elements of one block of points: (part, solved, left). part: (element fields,
+    converged, iterations, empirical, multiple roots), each of the grid's shape (points,
+    azimuths, stations), or with solved given of the elements solved only (flat arrays,
+    solved their flat indices in the block); left: the flat indices of the elements left
+    unsolved, or None.
+
+    defer_share [-]: where the elements the first guess does not bracket (the search's,
+    _bracket) are at most this share of the block, they are left for the caller to solve
+    together with other blocks' (solve): the search runs stage by stage, and on a few
+    elements its cost is per call, not per element. The others are then solved on their own
+    grid (grid_subset). Every element is its own root problem, so the numbers are the same
+    either way."""
     prob = ElementProblem(rotor, grid, opts)
     n = grid.size
     phi0 = np.arctan2(prob.vz, prob.omega_r)
@@ -342,6 +400,17 @@ def _solve_block(rotor, grid, opts):
         # 2. elsewhere: search the branch the sign of R(phi0) points to (positive thrust:
         # towards +pi/2); where it has no sign change, search the other one.
         rest = np.flatnonzero(~found)
+        if 0 < rest.size <= defer_share * n:  # left to the caller; the others on their own grid
+            easy = np.flatnonzero(found)
+            low = near_x[easy] <= far_x[easy]
+            lower = np.where(low, near_x[easy], far_x[easy])
+            upper = np.where(low, far_x[easy], near_x[easy])
+            f_lower = np.where(low, near_f[easy], far_f[easy])
+            f_upper = np.where(low, far_f[easy], near_f[easy])
+            sub = grid_subset(grid, easy)
+            part = _roots_and_loads(rotor, ElementProblem(rotor, sub, opts), sub, opts, lower, upper, f_lower,
+                                    f_upper, np.zeros(easy.size, dtype=bool))
+            return part, easy, rest
         if rest.size:
             bracket = _bracket(prob, rest, phi0[rest], r0[rest], far_end[rest])
             for whole, part in zip((near_x, near_f, far_x, far_f, found, changes), bracket):
@@ -357,6 +426,15 @@ def _solve_block(rotor, grid, opts):
         f_lower = np.where(ascending, near_f, far_f)
         f_upper = np.where(ascending, far_f, near_f)
         several = changes > 1
+    return _roots_and_loads(rotor, prob, grid, opts, lower, upper, f_lower, f_upper, several), None, None
+
+
+def _roots_and_loads(rotor, prob, grid, opts, lower, upper, f_lower, f_upper, several):
+    """The roots of every element of prob in its bracket [lower, upper] [rad] (R there: f_lower,
+    f_upper), the loads there and the convergence test: _solve_block's tuple (several: the
+    multiple-roots flags)."""
+    n = grid.size
+
     def residual(x, i):  # find_roots' indices ascend: all n of them are every element, a view, not a gather
         return prob.residual(x, ALL if i.size == n else i)
 
@@ -384,3 +462,4 @@ def _solve_block(rotor, grid, opts):
         fields[key] = value.reshape(shape) if every_ok else np.where(ok2, value.reshape(shape), np.nan)
     return (fields, ok2, root.iterations.reshape(shape), loads["empirical"].reshape(shape) & ok2,
             several.reshape(shape) & ok2)
+
