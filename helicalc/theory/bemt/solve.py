@@ -37,7 +37,7 @@ from helicalc.results import OperatingConditions, RotorSolution
 from helicalc.rotor import Rotor, stations_of
 from helicalc.theory.bemt.grid import axial_grid, grid_subset, grids_joined
 from helicalc.theory.bemt.integrate import integrate
-from helicalc.theory.bemt.options import BLOCK_ELEMENTS, BemtOptions
+from helicalc.theory.bemt.options import BemtOptions
 from helicalc.theory.bemt.residual import ElementProblem, element_loads
 from helicalc.theory.rootfind import find_roots
 
@@ -54,6 +54,11 @@ _FLAG_REACH = np.radians(8.0)  # [rad] ... for this far past it (the other roots
 _DEFER_SHARE = 0.25  # [-] a block's search elements up to this share of it are solved with other blocks'
 # (solve; a climb sweep has a few per block, at the stalled root stations with negative thrust; a
 # descent block is all search and is solved as it is)
+_DEFERRED_ELEMENTS = 4096  # [-] ... once this many are gathered (or at the end): the search evaluates
+# _STAGE_SAMPLES per element in one call, so this keeps its arrays near a block's size (measured
+# 1024 to 15360: within 3 % in time; 4096 adds 10 MB to the peak of a streamed climb sweep, 15360 47 MB)
+_TOTALS_BLOCKS = 8  # [-] blocks per solve when only the totals are kept (spanwise=False): enough to
+# gather their search elements, few enough that the spanwise arrays of one solve stay small
 
 def solve(
     rotor: Rotor,
@@ -68,12 +73,14 @@ def solve(
     (collective [rad], climb_rate [m/s], omega [rad/s], density [kg/m^3],
     speed_of_sound [m/s]); options: BemtOptions; progress(done, total) is
     called after each block of points; spanwise=False keeps the totals only
-    (each block's stations are integrated and dropped: memory does not grow with
-    the stations). Returns a RotorSolution, the same numbers either way.
+    (the stations of _TOTALS_BLOCKS blocks at a time are integrated and dropped:
+    memory grows with neither the points nor the stations; progress is called
+    after each such group). Returns a RotorSolution, the same numbers either way.
     """
     if not spanwise:
         parts = []
-        for block in solve_blocks(rotor, conditions, options):
+        step = _TOTALS_BLOCKS * (options or BemtOptions()).block_points(conditions.size)
+        for block in solve_blocks(rotor, conditions, options, block_points=step):
             parts.append(block)
             if progress is not None:
                 progress(sum(p.conditions.size for p in parts), conditions.size)
@@ -86,7 +93,7 @@ def solve(
     with_reynolds = bool(getattr(rotor.polar, "needs_reynolds", False))
     step = opts.block_points(total)
     # with several blocks, each block's few search elements are solved with other blocks' (_solve_block),
-    # up to BLOCK_ELEMENTS of them at a time
+    # about _DEFERRED_ELEMENTS of them at a time
     defer_share = _DEFER_SHARE if step < total else 0.0
     # NaN and infinities are part of the algebra here (unconverged elements are NaN, the
     # bracket ends may divide by zero): one error state for the whole solve, the inner
@@ -119,7 +126,7 @@ def solve(
             if left is not None:
                 deferred.append((start * (grid.size // (stop - start)) + left, grid_subset(grid, left)))
                 deferred_size += left.size
-            if deferred and (deferred_size >= BLOCK_ELEMENTS or stop == total):
+            if deferred and (deferred_size >= _DEFERRED_ELEMENTS or stop == total):
                 _solve_deferred(rotor, opts, deferred, out)
                 deferred, deferred_size = [], 0
             if progress is not None:
