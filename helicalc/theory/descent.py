@@ -191,8 +191,11 @@ def climb_ratio(climb_rate, thrust, hover_induced):
     t = np.asarray(thrust, dtype=float)
     sign = np.where(t < 0, -1.0, 1.0)
     vh = np.asarray(hover_induced, dtype=float)
+    positive = vh > 0
+    if np.count_nonzero(positive) == positive.size and np.count_nonzero(np.isfinite(t)) == t.size:
+        return np.where(vz == 0, 0.0, sign * vz / vh)  # (every point's: the same numbers as below)
     with np.errstate(divide="ignore", invalid="ignore"):
-        x = np.where(vh > 0, sign * vz / np.where(vh > 0, vh, 1.0), np.sign(vz) * np.inf)
+        x = np.where(positive, sign * vz / np.where(positive, vh, 1.0), np.sign(vz) * np.inf)
     x = np.where(vz == 0, 0.0, x)
     return np.where(np.isfinite(t), x, np.nan)
 

@@ -204,10 +204,15 @@ def momentum_swirl_ratio(f, s, c, sigma_r, ct_lift):
     ct_lift = C_L sin(phi) [-]. Returns the ratio and regular (1 + q > 0); NaN where not
     regular. Finite at phi = 0, where q = 0: no circulation-borne swirl without a sign of flow."""
     zero = s == 0
-    ratio = sigma_r * ct_lift / np.where(zero, 1.0, np.abs(s))
     four_fc = 4.0 * f * c
-    denominator = four_fc + np.where(zero, 0.0, ratio)
+    if np.count_nonzero(zero):
+        ratio = sigma_r * ct_lift / np.where(zero, 1.0, np.abs(s))
+        denominator = four_fc + np.where(zero, 0.0, ratio)
+    else:  # (the same numbers without the selections)
+        denominator = four_fc + sigma_r * ct_lift / np.abs(s)
     regular = denominator > 0
+    if np.count_nonzero(regular) == regular.size:
+        return four_fc / denominator, regular
     y = np.where(regular, four_fc / denominator, np.nan)  # (division errors ignored by solve)
     return y, regular
 

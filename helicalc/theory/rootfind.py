@@ -65,7 +65,7 @@ def find_roots(
     exact_lower = valid & (f_lower == 0)
     exact_upper = valid & (f_upper == 0) & ~exact_lower
     exact = exact_lower | exact_upper
-    if exact.any():
+    if np.count_nonzero(exact):
         x_out[exact_lower] = lower[exact_lower]
         x_out[exact_upper] = upper[exact_upper]
         converged[exact] = True
@@ -73,7 +73,7 @@ def find_roots(
     # Scherer's naming: a newest estimate, b the bracket's other end, c the one before (_iterate
     # writes into none of them, so where every bracket runs they are the arrays given, not copies)
     running = valid & ~exact
-    if running.all():
+    if np.count_nonzero(running) == n:
         idx = np.arange(n)
         b, fb, a, fa = lower, f_lower, upper, f_upper
     else:
@@ -120,7 +120,7 @@ def _iterate(f, idx, a, b, c, fa, fb, fc, x_out, converged, iterations, xtol, rt
         done = (np.abs(fm) <= ftol) | (tlim > 0.5) | ~finite
         if finished is not None:
             done &= ~finished
-        if done.any():
+        if np.count_nonzero(done):
             ended = idx[done]
             x_out[ended] = xm[done]
             converged[ended] = finite[done]
@@ -169,8 +169,9 @@ def _select(mask, *pairs):
     """np.where(mask, x, y) for each pair (x, y); the xs or the ys themselves where mask is all True or
     all False (the common case: every element of a block on the same branch), without the copies.
     Nothing in _iterate writes into its arrays, so returning them as they are is safe."""
-    if mask.all():
+    count = np.count_nonzero(mask)  # (a third of the cost of .all() and .any() on small arrays)
+    if count == mask.size:
         return [x for x, _ in pairs]
-    if not mask.any():
+    if count == 0:
         return [y for _, y in pairs]
     return [np.where(mask, x, y) for x, y in pairs]

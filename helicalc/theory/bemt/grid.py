@@ -13,6 +13,7 @@ Element arrays are flattened in C order (point, then azimuth, then station).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,7 +56,7 @@ class ElementGrid:
 
     @property
     def size(self) -> int:
-        return int(np.prod(self.shape))
+        return math.prod(self.shape)
 
 
 def temperature_of(speed_of_sound):

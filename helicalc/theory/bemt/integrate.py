@@ -41,10 +41,16 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
     flags of that shape; iterations: root-finder iterations. Returns the RotorSolution (its spanwise
     arrays (points, stations) when there is one azimuth; None without spanwise)."""
     converged = station_ok.all(axis=(1, 2))
-    point_mask = np.where(converged, 1.0, np.nan)
+    every_converged = np.count_nonzero(converged) == converged.size
+    # NaN for a point with an unconverged station (x 1.0 elsewhere: the same numbers, so left
+    # out where every point converged)
+    point_mask = None if every_converged else np.where(converged, 1.0, np.nan)
     dr = blade.width[None, None, :]
-    thrust = _over_disc(fields["thrust_per_length"], dr) * point_mask
-    torque = _over_disc(fields["torque_per_length"], dr) * point_mask
+    thrust = _over_disc(fields["thrust_per_length"], dr)
+    torque = _over_disc(fields["torque_per_length"], dr)
+    if point_mask is not None:
+        thrust *= point_mask
+        torque *= point_mask
     power = torque * cond.omega
     area = rotor.disc_area
     tip_speed = cond.omega * rotor.radius
@@ -63,7 +69,7 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
     performance = RotorPerformance(
         thrust=thrust, torque=torque, power=power, ct=ct, cq=cq, cp=cp,
         ct_over_sigma=ct / sigma, figure_of_merit=figure_of_merit,
-        mean_induced_velocity=mean_vi * point_mask, hover_induced_velocity=v_h,
+        mean_induced_velocity=mean_vi if point_mask is None else mean_vi * point_mask, hover_induced_velocity=v_h,
         ideal_power=p_ideal, disc_loading=thrust / area, power_loading=power_loading,
         tip_mach=tip_speed / cond.speed_of_sound, tip_speed=tip_speed,
     )
@@ -76,7 +82,7 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
         r_over_r=blade.r_over_r, radius=blade.radius, converged=spanwise_shape(station_ok),
         empirical=spanwise_shape(empirical), multiple_roots=spanwise_shape(multiple_roots), **{k: spanwise_shape(v) for k, v in fields.items()},
     ) if spanwise else None
-    if converged.all():
+    if every_converged:
         failed = ((),) * converged.size
     else:  # one pass over the failed elements, not a Python loop over every point
         point, station = np.nonzero(np.any(~station_ok, axis=1))  # failed at any azimuth
@@ -86,7 +92,7 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
     return RotorSolution(
         conditions=cond, performance=performance, spanwise=distribution, converged=converged,
         failed_stations=failed, flow_state=state, iterations=iterations.max(axis=(1, 2)),
-        empirical=np.any(empirical, axis=(1, 2)), multiple_roots=np.any(multiple_roots, axis=(1, 2)),
+        empirical=empirical.any(axis=(1, 2)), multiple_roots=multiple_roots.any(axis=(1, 2)),
         mach_min=_extreme(fields["mach"], np.minimum.reduce, np.inf),
         mach_max=_extreme(fields["mach"], np.maximum.reduce, -np.inf),
     )

@@ -56,7 +56,8 @@ class ElementProblem:
         # V_z / (Omega r) is zero (a subnormal V_z) is hover, not a descent without through-flow
         self.descent = self.lam < 0
         self.climb = self.lam > 0
-        self.any_axial_motion = bool(self.descent.any() or self.climb.any())
+        self.any_climb = bool(np.count_nonzero(self.climb))
+        self.any_axial_motion = self.any_climb or bool(np.count_nonzero(self.descent))
         if options.root_loss.name != "none" and self.x0 <= 0:
             raise ValueError("root loss needs a root cutout > 0")
         # the station parts of the loss factors, once per solve
@@ -74,7 +75,9 @@ class ElementProblem:
         f = self.tip_loss.factor(tip, abs_s)
         if self.root_constant is not None:
             f = f * self.root_loss.factor(self.root_constant[i], abs_s)
-        return np.broadcast_to(f, np.shape(abs_s)) if np.ndim(f) == 0 else f
+        if type(f) is np.ndarray and f.ndim:  # (np.ndim's answer without its wrapper)
+            return f
+        return np.broadcast_to(f, np.shape(abs_s))
 
     def section(self, alpha, mach, i):
         """(C_L, C_D) [-] of elements i at incidence alpha [rad] and Mach number mach [-]."""

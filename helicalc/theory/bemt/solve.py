@@ -309,11 +309,13 @@ def _first_guess(prob, phi0, evaluated):
     bracket: where it does not bracket the root, the search from phi0 decides."""
     _, _, _, _, alpha0, _, cl0, _, _, _, _ = evaluated
     positive = (prob.lam >= 0) & (alpha0 > 1e-3) & (cl0 > 0)
-    negative = (prob.lam > 0) & (alpha0 < -1e-3) & (cl0 < 0)
-    if negative.any():
-        k = np.flatnonzero(negative)
-        negative[k] = _attached(prob, alpha0[k], phi0[k], k)
-    usable = positive | negative
+    negative = None  # (no element climbs: none has negative thrust in climb)
+    if prob.any_climb:
+        negative = (prob.lam > 0) & (alpha0 < -1e-3) & (cl0 < 0)
+        if np.count_nonzero(negative):
+            k = np.flatnonzero(negative)
+            negative[k] = _attached(prob, alpha0[k], phi0[k], k)
+    usable = positive if negative is None else positive | negative
     a = np.where(usable, cl0 / alpha0, np.nan)
     sa = prob.sigma_r * a
     theta = prob.theta
@@ -325,7 +327,9 @@ def _first_guess(prob, phi0, evaluated):
     kf = kappa * f
     linear = sa - kf * lam
     guess = two_sa_theta / (linear + np.sqrt(linear**2 + 4.0 * kf * sa * theta))
-    valid = (positive & (guess > phi0)) | (negative & (guess < phi0) & (guess > 0))
+    valid = positive & (guess > phi0)
+    if negative is not None:
+        valid |= negative & (guess < phi0) & (guess > 0)
     return np.where(valid & np.isfinite(guess), guess, np.nan)
 
 
@@ -387,9 +391,9 @@ def _solve_block(rotor, grid, opts, defer_share=0.0):
             r_lo, r_hi = prob.residual(lo, at), prob.residual(hi, at)
         sign0 = np.sign(r0[g])
         bracketed = (sign0 * r_lo > 0) & (sign0 * r_hi < 0)
-    if g.size == n and bracketed.all():  # every element: the brackets, ascending
+    if g.size == n and np.count_nonzero(bracketed) == n:  # every element: the brackets, ascending
         rising = lo < hi
-        if rising.all():  # (positive thrust everywhere, as in hover: the arrays as they are)
+        if np.count_nonzero(rising) == n:  # (positive thrust everywhere, as in hover: the arrays as they are)
             lower, upper, f_lower, f_upper = lo, hi, r_lo, r_hi
         else:
             lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
@@ -464,7 +468,7 @@ def _roots_and_loads(rotor, prob, grid, opts, lower, upper, f_lower, f_upper, se
     }
     shape = grid.shape  # (points, azimuths, stations)
     ok2 = ok.reshape(shape)
-    every_ok = bool(ok.all())
+    every_ok = np.count_nonzero(ok) == n
     for key, value in fields.items():
         fields[key] = value.reshape(shape) if every_ok else np.where(ok2, value.reshape(shape), np.nan)
     return (fields, ok2, root.iterations.reshape(shape), loads["empirical"].reshape(shape) & ok2,
