@@ -32,14 +32,13 @@ def _extreme(values, reduce, empty):
     return np.where(np.isfinite(out), out, np.nan)
 
 
-def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, multiple_roots,
-              spanwise=True) -> RotorSolution:
+def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, multiple_roots) -> RotorSolution:
     """Integrate the stations (midpoint rule), average the azimuths, derive the coefficients.
 
     rotor, blade: geometry [m]; cond: the operating points (SI); fields: element arrays of
     shape (points, azimuths, stations) (SI, radians); station_ok, empirical, multiple_roots:
     flags of that shape; iterations: root-finder iterations. Returns the RotorSolution (its spanwise
-    arrays (points, stations) when there is one azimuth; None without spanwise)."""
+    arrays (points, stations) when there is one azimuth)."""
     converged = station_ok.all(axis=(1, 2))
     every_converged = np.count_nonzero(converged) == converged.size
     # NaN for a point with an unconverged station (x 1.0 elsewhere: the same numbers, so left
@@ -81,7 +80,7 @@ def integrate(rotor, blade, cond, fields, station_ok, iterations, empirical, mul
     distribution = SpanwiseDistribution(
         r_over_r=blade.r_over_r, radius=blade.radius, converged=spanwise_shape(station_ok),
         empirical=spanwise_shape(empirical), multiple_roots=spanwise_shape(multiple_roots), **{k: spanwise_shape(v) for k, v in fields.items()},
-    ) if spanwise else None
+    )
     if every_converged:
         failed = ((),) * converged.size
     else:  # one pass over the failed elements, not a Python loop over every point

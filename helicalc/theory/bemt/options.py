@@ -62,8 +62,8 @@ class BemtOptions:
 
     def block_points(self, total: int = 0) -> int:
         """Operating points per vectorised block: chunk_points, or about BLOCK_ELEMENTS elements,
-        evened out over total points when given (1000 points of 100 stations: 5 blocks of 200,
-        not 4 of 204 and one of 184)."""
+        evened out over total points when given (1000 points of 100 stations: 7 blocks of 143,
+        not 6 of 153 and one of 82)."""
         if self.chunk_points is not None:
             return max(self.chunk_points, 1)
         step = max(BLOCK_ELEMENTS // self.stations, 1)

@@ -112,19 +112,11 @@ def solve(
                     whole_shape = (total,) + grid.shape[1:]
                     out = ({k: np.empty(whole_shape, v.dtype) for k, v in part[0].items()},
                            *(np.empty(whole_shape, v.dtype) for v in part[1:]))
-            if out is not part:
-                if solved is None:  # every element of the block
-                    for key, value in part[0].items():
-                        out[0][key][start:stop] = value
-                    for whole, value in zip(out[1:], part[1:]):
-                        whole[start:stop] = value
-                else:  # the elements solved (flat indices in the block); the others below
-                    for key, value in part[0].items():
-                        out[0][key][start:stop].reshape(-1)[solved] = value.ravel()
-                    for whole, value in zip(out[1:], part[1:]):
-                        whole[start:stop].reshape(-1)[solved] = value.ravel()
+            first = start * (grid.size // (stop - start))  # the block's first element in the whole result
+            if out is not part:  # every element of the block, or those solved (the others below)
+                _store(out, part, slice(first, first + grid.size) if solved is None else first + solved)
             if left is not None:
-                deferred.append((start * (grid.size // (stop - start)) + left, grid_subset(grid, left)))
+                deferred.append((first + left, grid_subset(grid, left)))
                 deferred_size += left.size
             if deferred and (deferred_size >= _DEFERRED_ELEMENTS or stop == total):
                 _solve_deferred(rotor, opts, deferred, out)
@@ -138,8 +130,13 @@ def solve(
 def _solve_deferred(rotor, opts, deferred, out):
     """Solve the elements _solve_block left, of several blocks, as one grid (grids_joined), and
     write them into the whole result out at their flat indices."""
-    elements = np.concatenate([at for at, _ in deferred])
     part, _, _ = _solve_block(rotor, grids_joined([grid for _, grid in deferred]), opts)
+    _store(out, part, np.concatenate([at for at, _ in deferred]))
+
+
+def _store(out, part, elements):
+    """Write _solve_block's tuple part into the whole result out at the flat element indices
+    elements (a slice or an index array, in part's order)."""
     for key, value in part[0].items():
         out[0][key].reshape(-1)[elements] = value.ravel()
     for whole, value in zip(out[1:], part[1:]):
@@ -391,13 +388,8 @@ def _solve_block(rotor, grid, opts, defer_share=0.0):
             r_lo, r_hi = prob.residual(lo, at), prob.residual(hi, at)
         sign0 = np.sign(r0[g])
         bracketed = (sign0 * r_lo > 0) & (sign0 * r_hi < 0)
-    if g.size == n and np.count_nonzero(bracketed) == n:  # every element: the brackets, ascending
-        rising = lo < hi
-        if np.count_nonzero(rising) == n:  # (positive thrust everywhere, as in hover: the arrays as they are)
-            lower, upper, f_lower, f_upper = lo, hi, r_lo, r_hi
-        else:
-            lower, upper = np.where(rising, lo, hi), np.where(rising, hi, lo)
-            f_lower, f_upper = np.where(rising, r_lo, r_hi), np.where(rising, r_hi, r_lo)
+    if g.size == n and np.count_nonzero(bracketed) == n:  # every element: the guess's brackets
+        lower, upper, f_lower, f_upper = _ascending(lo, r_lo, hi, r_hi)
         several = np.zeros(n, dtype=bool)
     else:
         near_x, near_f = phi0.copy(), r0.copy()
@@ -413,11 +405,7 @@ def _solve_block(rotor, grid, opts, defer_share=0.0):
         rest = np.flatnonzero(~found)
         if 0 < rest.size <= defer_share * n:  # left to the caller; the others on their own grid
             easy = np.flatnonzero(found)
-            low = near_x[easy] <= far_x[easy]
-            lower = np.where(low, near_x[easy], far_x[easy])
-            upper = np.where(low, far_x[easy], near_x[easy])
-            f_lower = np.where(low, near_f[easy], far_f[easy])
-            f_upper = np.where(low, far_f[easy], near_f[easy])
+            lower, upper, f_lower, f_upper = _ascending(near_x[easy], near_f[easy], far_x[easy], far_f[easy])
             sub = grid_subset(grid, easy)
             part = _roots_and_loads(rotor, ElementProblem(rotor, sub, opts), sub, opts, lower, upper, f_lower,
                                     f_upper, np.zeros(easy.size, dtype=bool))
@@ -431,13 +419,20 @@ def _solve_block(rotor, grid, opts, defer_share=0.0):
             bracket = _bracket(prob, retry, phi0[retry], r0[retry], -far_end[retry])
             for whole, part in zip((near_x, near_f, far_x, far_f, found, changes), bracket):
                 whole[retry] = part
-        ascending = near_x <= far_x
-        lower = np.where(ascending, near_x, far_x)
-        upper = np.where(ascending, far_x, near_x)
-        f_lower = np.where(ascending, near_f, far_f)
-        f_upper = np.where(ascending, far_f, near_f)
+        lower, upper, f_lower, f_upper = _ascending(near_x, near_f, far_x, far_f)
         several = changes > 1
     return _roots_and_loads(rotor, prob, grid, opts, lower, upper, f_lower, f_upper, several), None, None
+
+
+def _ascending(near_x, near_f, far_x, far_f):
+    """Brackets from their near and far ends [rad] and R there: (lower, upper, R at lower, R at
+    upper), lower <= upper; the arrays themselves where every bracket already ascends (positive
+    thrust everywhere, as in hover: find_roots writes into none of them)."""
+    low = near_x <= far_x
+    if np.count_nonzero(low) == low.size:
+        return near_x, far_x, near_f, far_f
+    return (np.where(low, near_x, far_x), np.where(low, far_x, near_x), np.where(low, near_f, far_f),
+            np.where(low, far_f, near_f))
 
 
 def _roots_and_loads(rotor, prob, grid, opts, lower, upper, f_lower, f_upper, several):
