@@ -35,11 +35,11 @@ def best_of(fn, repeats: int, number: int) -> float:
 
 
 def main() -> None:
-    from helicalc.config import load_case
-    from helicalc.resources import default_rotor_path
+    from helicalc.config import load_study
+    from helicalc.resources import bundled_config
     from helicalc.theory.bemt import solve
 
-    case = load_case(default_rotor_path())
+    case = load_study(bundled_config("default"))
     hover = case.conditions()
     sweep = case.conditions(climb_rate=np.linspace(0.0, 10.0, 1000))
     solve(case.rotor, hover, case.options)  # warm-up

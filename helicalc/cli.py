@@ -452,7 +452,8 @@ def main() -> None:
     with render.standard_streams(), warnings.catch_warnings():
         warnings.showwarning = _show_warning
         try:
-            code = _app_for(sys.argv[1:])(standalone_mode=False)
+            # the program is helicalc however it was started (python -m helicalc, a test runner)
+            code = _app_for(sys.argv[1:])(args=sys.argv[1:], prog_name="helicalc", standalone_mode=False)
             sys.stdout.flush()
         except render.PipeClosed:
             code = EXIT_BROKEN_PIPE

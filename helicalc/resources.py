@@ -31,7 +31,3 @@ def bundled_config(name: str) -> Path | None:
         return None
     return bundled_configs().get(stem)
 
-
-def default_rotor_path() -> Path:
-    """The bundled default rotor file (a generic light helicopter main rotor)."""
-    return data_dir("configs") / f"{DEFAULT_CONFIG}.toml"

@@ -115,9 +115,6 @@ def test_reads_like_a_table_polar(naca0015):
     assert polar.default_reynolds == naca0015.default_reynolds
     assert polar.mach_range() == first.mach_range()
     assert polar.reynolds_range() == (8e4, 1e7)
-    assert polar.table_at(5e5).reynolds == 5e5
-    assert polar.table_at(7e5) is naca0015.polars[3]
-    assert polar.table_at() is naca0015.default()
     assert ReynoldsPolar(first).polar_set.polars == (first,)  # a table is a set of one
 
 

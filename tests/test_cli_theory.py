@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 
 from helicalc.atmosphere import GRAVITY
-from helicalc.config import load_case
-from helicalc.resources import default_rotor_path
+from helicalc.config import load_study
+from helicalc.resources import bundled_config
 from helicalc.theory import blade_element, descent, momentum
 from helicalc.theory.bemt import solve
 
@@ -32,7 +32,7 @@ def test_console_script_is_the_installed_one():
 
 @pytest.fixture(scope="module")
 def case():
-    return load_case(default_rotor_path())
+    return load_study(bundled_config("default"))
 
 
 # ----------------------------------------------------------------------------- momentum

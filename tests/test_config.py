@@ -1,4 +1,4 @@
-"""load_case: the bundled configs in SI units and radians, the override order
+"""load_study: the bundled configs in SI units and radians, the override order
 rotor file -> --flight file -> command line, and the twist conventions."""
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from helicalc.airfoil.polar import LinearPolar
-from helicalc.config import ConfigError, load_case
-from helicalc.resources import default_rotor_path
+from helicalc.config import ConfigError, load_study
+from helicalc.resources import bundled_config
 from helicalc.theory.bemt import CLASSICAL_CONTRACTION, solve
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -29,12 +29,12 @@ def _write(path: Path, text: str) -> Path:
 # ----------------------------------------------------------------------------- bundled files
 
 def test_default_rotor_is_the_bundled_default_file():
-    assert default_rotor_path().is_file()
-    assert default_rotor_path().name == "default.toml"
+    assert bundled_config("default").is_file()
+    assert bundled_config("default").name == "default.toml"
 
 
 def test_default_toml_in_si_units():
-    case = load_case(CONFIGS / "default.toml")
+    case = load_study(CONFIGS / "default.toml")
     rotor, flight, opts = case.rotor, case.flight, case.options
     assert rotor.blades == 3
     assert rotor.radius == 4.9
@@ -66,7 +66,7 @@ def test_default_toml_in_si_units():
 
 
 def test_caradonna_tung_toml_in_si_units():
-    case = load_case(CONFIGS / "caradonna_tung.toml")
+    case = load_study(CONFIGS / "caradonna_tung.toml")
     rotor, flight = case.rotor, case.flight
     assert rotor.blades == 2
     assert rotor.radius == 1.143
@@ -106,7 +106,7 @@ def _thrust_weighted_chord(xs, cs):
 
 
 def test_tapered_tabulated_toml_in_si_units():
-    case = load_case(CONFIGS / "tapered_tabulated.toml")
+    case = load_study(CONFIGS / "tapered_tabulated.toml")
     rotor, flight, opts = case.rotor, case.flight, case.options
     assert rotor.blades == 4
     assert rotor.radius == 5.5
@@ -127,7 +127,7 @@ def test_tapered_tabulated_toml_in_si_units():
 
 def test_tabulated_twist_convention_theta_75_plus_twist_minus_twist_at_075():
     """theta(x) = theta_75 + twist(x) - twist(0.75), twist(0.75) interpolated linearly."""
-    case = load_case(CONFIGS / "tapered_tabulated.toml")
+    case = load_study(CONFIGS / "tapered_tabulated.toml")
     twist_075 = 0.5 + (0.75 - 0.60) / (0.80 - 0.60) * (-1.8 - 0.5)  # = -1.225 deg
     assert twist_075 == pytest.approx(-1.225)
     expected = np.radians(np.array(TAPERED_TWIST) - twist_075)
@@ -140,7 +140,7 @@ def test_tabulated_twist_convention_theta_75_plus_twist_minus_twist_at_075():
 
 def test_tabulated_twist_reaches_the_solver():
     """At every converged station alpha + phi is the blade pitch theta(x)."""
-    case = load_case(CONFIGS / "tapered_tabulated.toml", overrides={"collective_deg": 9.0})
+    case = load_study(CONFIGS / "tapered_tabulated.toml", collective_deg=9.0)
     sol = solve(case.rotor, case.conditions(), case.options)
     assert bool(sol.converged[0])
     x = sol.spanwise.r_over_r
@@ -161,7 +161,7 @@ rpm = 1000
 [flight]
 collective_deg = 6.0
 """)
-    case = load_case(rotor)
+    case = load_study(rotor)
     x = np.linspace(0.0, 1.0, 11)
     theta = case.flight.collective + case.rotor.pitch_offset_at(x)
     np.testing.assert_allclose(np.degrees(theta), 6.0 + (x - 0.75) * -10.0, atol=1e-12)
@@ -182,7 +182,7 @@ chord_m = [0.2, 0.1]
 [flight]
 collective_deg = 7.0
 """)
-    case = load_case(rotor)
+    case = load_study(rotor)
     assert case.rotor.chord_at(0.6) == pytest.approx(0.15)
     assert case.rotor.pitch_offset_at(1.0) == pytest.approx(math.radians(-6.0 * 0.25))
 
@@ -198,7 +198,7 @@ airfoil = { model = "linear", lift_slope_per_rad = 5.73, cl_max = 1.1, cd0 = 0.0
 [flight]
 collective_deg = 8.0
 """)
-    case = load_case(rotor)
+    case = load_study(rotor)
     polar = case.rotor.polar
     assert isinstance(polar, LinearPolar)
     assert (polar.lift_slope, polar.cl_max, polar.cd0, polar.cd1, polar.cd2) == (5.73, 1.1, 0.0081, -0.0216, 0.4)
@@ -219,20 +219,20 @@ collective_deg = 8.0
 
 
 def test_thin_airfoil_defaults_and_overrides(tmp_path):
-    case = load_case(_write(tmp_path / "r.toml", _SMALL_ROTOR.format(extra='airfoil = { model = "thin-airfoil" }')))
+    case = load_study(_write(tmp_path / "r.toml", _SMALL_ROTOR.format(extra='airfoil = { model = "thin-airfoil" }')))
     polar = case.rotor.polar
     assert (polar.lift_slope, polar.cl_max, polar.cd0, polar.cd1, polar.cd2) == (2 * math.pi, 1.2, 0.01, 0.0, 0.0)
     assert (polar.compressibility, polar.thickness) == ("compressible-stall", 0.12)
     given = 'airfoil = { model = "thin-airfoil", cd0 = 0.008, compressibility = "none" }'
-    polar = load_case(_write(tmp_path / "s.toml", _SMALL_ROTOR.format(extra=given))).rotor.polar
+    polar = load_study(_write(tmp_path / "s.toml", _SMALL_ROTOR.format(extra=given))).rotor.polar
     assert (polar.cd0, polar.compressibility) == (0.008, "none")
 
 
 def test_rotor_compressibility_overrides_a_single_mach_table(tmp_path):
-    bundled = load_case(_write(tmp_path / "a.toml", _SMALL_ROTOR.format(extra='airfoil = "naca0012"')))
+    bundled = load_study(_write(tmp_path / "a.toml", _SMALL_ROTOR.format(extra='airfoil = "naca0012"')))
     assert bundled.rotor.polar.compressibility == "compressible-stall"
     text = _SMALL_ROTOR.format(extra='airfoil = "naca0012"\ncompressibility = "karman-tsien"')
-    overridden = load_case(_write(tmp_path / "b.toml", text))
+    overridden = load_study(_write(tmp_path / "b.toml", text))
     assert overridden.rotor.polar.compressibility == "karman-tsien"
     np.testing.assert_array_equal(overridden.rotor.polar.cl, bundled.rotor.polar.cl)  # same measured table
 
@@ -241,7 +241,7 @@ def test_rotor_compressibility_refused_for_a_table_with_a_mach_dimension(tmp_pat
     shutil.copy(REPO_ROOT / "tests" / "data" / "c81_format_sample.c81", tmp_path / "multi.c81")
     text = _SMALL_ROTOR.format(extra='airfoil = "multi.c81"\ncompressibility = "prandtl-glauert"')
     with pytest.raises(ConfigError) as info:
-        load_case(_write(tmp_path / "r.toml", text))
+        load_study(_write(tmp_path / "r.toml", text))
     assert info.value.key == "rotor.compressibility" and "Mach dimension" in info.value.message
 
 
@@ -262,15 +262,15 @@ collective_deg = 8.0
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     monkeypatch.chdir(elsewhere)
-    case = load_case(rotor)
+    case = load_study(rotor)
     cl, _ = case.rotor.polar.coefficients(np.radians(4.0), 0.3)
     assert 0.2 < float(cl) < 0.7
 
 
 def test_tip_speed_and_rpm_give_the_same_omega(tmp_path):
     body = "[rotor]\nblades = 2\nradius_m = 2.0\nchord_m = 0.1\n{speed}\n[flight]\ncollective_deg = 5.0\n"
-    by_rpm = load_case(_write(tmp_path / "a.toml", body.format(speed="rpm = 955.0")))
-    by_tip = load_case(_write(tmp_path / "b.toml", body.format(speed=f"tip_speed_m_s = {955.0 * math.pi / 30 * 2.0!r}")))
+    by_rpm = load_study(_write(tmp_path / "a.toml", body.format(speed="rpm = 955.0")))
+    by_tip = load_study(_write(tmp_path / "b.toml", body.format(speed=f"tip_speed_m_s = {955.0 * math.pi / 30 * 2.0!r}")))
     assert by_rpm.flight.omega == pytest.approx(by_tip.flight.omega, rel=1e-12)
 
 
@@ -289,7 +289,7 @@ isa_offset_c = 20.0
 density_kg_m3 = 1.1
 temperature_c = 15.0
 """)
-    f = load_case(rotor).flight
+    f = load_study(rotor).flight
     assert f.climb_rate == -2.5
     assert f.altitude == 1500.0
     assert f.isa_offset == 20.0
@@ -332,7 +332,7 @@ def layered(tmp_path):
 
 def test_rotor_file_alone(layered):
     rotor, _ = layered
-    case = load_case(rotor)
+    case = load_study(rotor)
     f = case.flight
     assert f.collective == pytest.approx(math.radians(5.0))
     assert (f.climb_rate, f.altitude, f.isa_offset) == (1.0, 100.0, 10.0)
@@ -342,7 +342,7 @@ def test_rotor_file_alone(layered):
 
 def test_flight_file_overrides_rotor_file_key_by_key(layered):
     rotor, flight = layered
-    case = load_case(rotor, flight)
+    case = load_study(rotor, flight)
     f = case.flight
     assert f.collective == pytest.approx(math.radians(7.0))  # from the flight file
     assert f.altitude == 2000.0  # from the flight file
@@ -355,10 +355,10 @@ def test_flight_file_overrides_rotor_file_key_by_key(layered):
 
 def test_command_line_overrides_both_files(layered):
     rotor, flight = layered
-    case = load_case(
+    case = load_study(
         rotor, flight,
-        overrides={"collective_deg": 9.0, "climb_rate_m_s": -3.0, "altitude_m": None, "rpm": 600.0},
-        solver_overrides={"stations": 80, "tip_loss": "prandtl", "swirl": None},
+        collective_deg=9.0, climb_rate_m_s=-3.0, altitude_m=None, rpm=600.0,
+        stations=80, tip_loss="prandtl", swirl=None,
     )
     f = case.flight
     assert f.collective == pytest.approx(math.radians(9.0))
@@ -372,7 +372,7 @@ def test_command_line_overrides_both_files(layered):
 
 def test_command_line_overrides_without_flight_file(layered):
     rotor, _ = layered
-    case = load_case(rotor, None, overrides={"altitude_m": 500.0, "isa_offset_c": -5.0})
+    case = load_study(rotor, None, altitude_m=500.0, isa_offset_c=-5.0)
     f = case.flight
     assert f.collective == pytest.approx(math.radians(5.0))
     assert (f.altitude, f.isa_offset) == (500.0, -5.0)
@@ -381,22 +381,22 @@ def test_command_line_overrides_without_flight_file(layered):
 def test_flight_file_supplies_a_missing_collective(tmp_path):
     rotor = _write(tmp_path / "r.toml", "[rotor]\nblades = 2\nradius_m = 1.0\nchord_m = 0.1\nrpm = 1000\n")
     flight = _write(tmp_path / "f.toml", "[flight]\ncollective_deg = 4.0\n")
-    assert load_case(rotor, flight).flight.collective == pytest.approx(math.radians(4.0))
-    assert load_case(rotor, overrides={"collective_deg": 3.0}).flight.collective == pytest.approx(math.radians(3.0))
+    assert load_study(rotor, flight).flight.collective == pytest.approx(math.radians(4.0))
+    assert load_study(rotor, collective_deg=3.0).flight.collective == pytest.approx(math.radians(3.0))
 
 
 def test_missing_collective_names_the_key_and_the_last_file(tmp_path):
     # a study needs no collective (trim finds it); solving at the base condition does
     rotor = _write(tmp_path / "r.toml", "[rotor]\nblades = 2\nradius_m = 1.0\nchord_m = 0.1\nrpm = 1000\n")
     flight = _write(tmp_path / "f.toml", "[flight]\naltitude_m = 10.0\n")
-    study = load_case(rotor)
+    study = load_study(rotor)
     assert study.flight.collective is None
     with pytest.raises(ConfigError) as info:
         study.conditions()
     assert info.value.key == "flight.collective_deg"
     assert info.value.path == rotor
     with pytest.raises(ConfigError) as info:
-        load_case(rotor, flight).conditions()
+        load_study(rotor, flight).conditions()
     assert info.value.path == flight
     assert "--collective" in str(info.value)
 
@@ -419,7 +419,7 @@ def test_bad_override_values_name_the_key(layered, overrides, solver, key):
     command line names its option instead: tests/test_cli.py)."""
     rotor, _ = layered
     with pytest.raises(ConfigError) as info:
-        load_case(rotor, None, overrides, solver)
+        load_study(rotor, None, **(overrides or {}), **(solver or {}))
     assert info.value.key == key
     assert info.value.path is None
     assert str(info.value).startswith(f"{key}: ")
@@ -428,9 +428,23 @@ def test_bad_override_values_name_the_key(layered, overrides, solver, key):
 def test_config_error_message_is_file_key_message(tmp_path):
     rotor = _write(tmp_path / "r.toml", "[rotor]\nblades = 0\nradius_m = 1.0\nchord_m = 0.1\nrpm = 1000\n")
     with pytest.raises(ConfigError) as info:
-        load_case(rotor)
+        load_study(rotor)
     err = info.value
     assert err.key == "rotor.blades"
     assert str(err) == f"{rotor}: rotor.blades: {err.message}"
     assert ">= 1" in err.message
     assert "\n" not in str(err)
+
+
+@pytest.mark.parametrize("collective_deg", [6.0, -28.5, 10.6])
+def test_a_base_collective_is_converted_once(collective_deg):
+    """The base collective reaches the physics as radians(value) and the records as the value:
+    the same bits as the same collective swept, and no round trip through degrees (for these
+    values radians(degrees(radians(x))) != radians(x), and degrees(radians(x)) != x)."""
+    import helicalc
+
+    assert math.radians(math.degrees(math.radians(collective_deg))) != math.radians(collective_deg)
+    base = helicalc.solve(helicalc.load("default", collective_deg=collective_deg))
+    swept = helicalc.solve(helicalc.load("default"), collective_deg=[collective_deg])
+    assert np.array_equal(base.thrust_n, swept.thrust_n)
+    assert base.rows()[0]["collective_deg"] == collective_deg

@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 
 from helicalc.airfoil.library import load_polar
-from helicalc.config import load_case
-from helicalc.resources import default_rotor_path
+from helicalc.config import load_study
+from helicalc.resources import bundled_config
 from helicalc.results import OperatingConditions
 from helicalc.rotor import Rotor
 from helicalc.theory import descent, momentum
@@ -152,7 +152,7 @@ def test_flow_state_thresholds_and_mirror():
 
 @pytest.fixture(scope="module")
 def default_case():
-    return load_case(default_rotor_path())
+    return load_study(bundled_config("default"))
 
 
 def test_descent_sweep_reaches_every_state_and_flags_the_vortex_ring(default_case):

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from helicalc.atmosphere import isa
-from helicalc.config import load_case
+from helicalc.config import load_study
 from helicalc.performance.autorotation import CP_CHECK, FOUND, JUMP, NONE_FOUND, autorotation_rate
 from helicalc.results import OperatingConditions
 from helicalc.theory.bemt import solve
@@ -22,7 +22,7 @@ from helicalc.theory.bemt import solve
 
 @pytest.fixture(scope="module")
 def case(configs_dir):
-    return load_case(configs_dir / "default.toml")
+    return load_study(configs_dir / "default.toml")
 
 
 def _cp(case, collective, vz, atm):

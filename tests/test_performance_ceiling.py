@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from helicalc.atmosphere import isa
-from helicalc.config import air_state, load_case
+from helicalc.config import air_state, load_study
 from helicalc.performance.ceiling import (
     ABOVE_RANGE,
     NO_HOVER,
@@ -31,7 +31,7 @@ from helicalc.performance.trim import required_thrust
 
 @pytest.fixture(scope="module")
 def case(configs_dir):
-    return load_case(configs_dir / "default.toml")
+    return load_study(configs_dir / "default.toml")
 
 
 def _atmosphere(flight):
@@ -98,7 +98,7 @@ def test_power_required_equals_power_available_at_the_ceiling(case, engine_args)
 
 
 def test_a_hot_day_lowers_the_ceiling_at_about_the_same_density(case, configs_dir):
-    hot = load_case(configs_dir / "default.toml", overrides={"isa_offset_c": 20.0})
+    hot = load_study(configs_dir / "default.toml", isa_offset_c=20.0)
     t_req = required_thrust(1450.0)
     std = hover_ceiling(case.rotor, t_req, case.flight.omega, _atmosphere(case.flight), case.engine,
                         case.tail_rotor, case.options)

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from helicalc.atmosphere import GRAVITY
-from helicalc.config import load_case
+from helicalc.config import load_study
 from helicalc.performance.checks import (
     HORSEPOWER,
     design_checks,
@@ -28,7 +28,7 @@ def _by_key(checks):
 
 @pytest.fixture(scope="module")
 def default(configs_dir):
-    case = load_case(configs_dir / "default.toml")
+    case = load_study(configs_dir / "default.toml")
     return case, _hover(case)
 
 
@@ -57,7 +57,7 @@ def test_values_are_the_documented_readings(default):
 
 
 def test_tabulated_planform(configs_dir):
-    case = load_case(configs_dir / "tapered_tabulated.toml")
+    case = load_study(configs_dir / "tapered_tabulated.toml")
     assert taper_ratio(case.rotor) == pytest.approx(0.7)
     x0 = case.rotor.root_cutout_ratio
     expected = (case.rotor.pitch_offset_at(1.0) - case.rotor.pitch_offset_at(x0)) / (1 - x0)
@@ -86,7 +86,7 @@ collective_deg = 14.0
 def test_out_of_range_inputs_are_flagged(tmp_path):
     path = tmp_path / "odd.toml"
     path.write_text(OUT_OF_RANGE, encoding="utf-8")
-    case = load_case(path)
+    case = load_study(path)
     sol = _hover(case)
     c = _by_key(design_checks(case, sol))
     flagged = {k for k, v in c.items() if v.outside}

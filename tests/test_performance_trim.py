@@ -13,7 +13,7 @@ import pytest
 
 from helicalc.airfoil.polar import LinearPolar
 from helicalc.atmosphere import GRAVITY, isa
-from helicalc.config import load_case
+from helicalc.config import load_study
 from helicalc.performance.trim import (
     BELOW_RANGE,
     BEYOND_STALL,
@@ -36,7 +36,7 @@ TIGHT = 1e-8
 
 @pytest.fixture(scope="module")
 def case(configs_dir):
-    return load_case(configs_dir / "default.toml")
+    return load_study(configs_dir / "default.toml")
 
 
 def _resolve(case, collective, climb_rate, density, sound):

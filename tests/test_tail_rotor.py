@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from helicalc.atmosphere import isa
-from helicalc.config import load_case
+from helicalc.config import load_study
 from helicalc.performance.helicopter import trim_helicopter
 from helicalc.performance.power import Engine
 from helicalc.performance.tail import TailRotor, anti_torque_thrust, trim_tail_rotor
@@ -19,7 +19,7 @@ from helicalc.theory.bemt import solve
 
 @pytest.fixture(scope="module")
 def case(configs_dir):
-    return load_case(configs_dir / "default.toml")
+    return load_study(configs_dir / "default.toml")
 
 
 def test_bundled_tail_rotor_is_loaded_in_si(case):
@@ -103,7 +103,7 @@ def test_tail_rotor_table_variants(tmp_path, configs_dir):
     path = tmp_path / "rotor.toml"
     path.write_text(base + "\n[tail_rotor]\nblades = 4\nradius_m = 0.25\nchord_m = 0.04\narm_m = 1.5\n"
                     "tip_speed_m_s = 150.0\ntwist_deg = -4.0\n", encoding="utf-8")
-    case = load_case(path)
+    case = load_study(path)
     assert case.tail_rotor.omega == pytest.approx(150.0 / 0.25)
     assert case.tail_rotor.rotor.pitch_offset_at(1.0) == pytest.approx(math.radians(-1.0))
     assert case.engine is None

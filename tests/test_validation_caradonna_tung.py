@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from helicalc.config import load_case
+from helicalc.config import load_study
 from helicalc.resources import data_dir
 from helicalc.theory.bemt import solve
 
@@ -44,7 +44,7 @@ def _read(name):
 
 @pytest.fixture(scope="module")
 def case():
-    return load_case(data_dir("configs") / "caradonna_tung.toml")
+    return load_study(data_dir("configs") / "caradonna_tung.toml")
 
 
 def test_ct_at_four_tip_mach_numbers_side_by_side(case):

@@ -365,11 +365,6 @@ class ReynoldsPolar:
         """Lowest and highest tabulated Reynolds number [-] (None for a set of one without)."""
         return self.polar_set.reynolds_range()
 
-    def table_at(self, reynolds=None) -> TablePolar:
-        """The TablePolar at one Reynolds number reynolds [-] (None: the default one):
-        polar_for_reynolds(polar_set, reynolds)."""
-        return polar_for_reynolds(self.polar_set, reynolds)
-
     def coefficients(self, alpha, mach, reynolds=None):
         """(C_L [-], C_D [-]) at incidence alpha [rad], Mach number mach [-] and Reynolds
         number reynolds [-], element by element (arrays of one shape, or broadcastable).

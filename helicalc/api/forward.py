@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from helicalc.api.performance import PerformanceResult, _atmosphere, _describe, _grid, _size, _validated
+from helicalc.api.performance import PerformanceResult, _atmosphere, _describe, _grid, _radians, _size, _validated
 from helicalc.atmosphere import GRAVITY
 from helicalc.config.build import RPM_TO_RAD_S, Study
 from helicalc.config.errors import ConfigError
@@ -88,8 +88,11 @@ def forward(study: Study, speed_m_s=None, shaft_angle_deg=None, collective_deg=N
             raise ConfigError(None, "thrust_n", "a wind-tunnel trim needs a thrust target")
         collective_deg = None
     axes = _forward_axes(
+        # the base angles in degrees only to be checked against the grid's limits: the physics
+        # takes the study's own radians where an axis is not given (_radians)
         speed_m_s=speed_m_s or [f.forward_speed], shaft_angle_deg=shaft_angle_deg or [math.degrees(f.shaft_angle)],
-        collective_deg=(collective_deg or [math.degrees(study.base_collective())]) if trim == "none" else None,
+        collective_deg=(collective_deg or [study.base_collective_deg()])
+        if trim == "none" else None,
         thrust_n=[thrust_n] if thrust_n is not None else None,
         cyclic_lon_deg=[cyclic_lon_deg if cyclic_lon_deg is not None else math.degrees(f.cyclic_lon)],
         cyclic_lat_deg=[cyclic_lat_deg if cyclic_lat_deg is not None else math.degrees(f.cyclic_lat)],
@@ -97,13 +100,14 @@ def forward(study: Study, speed_m_s=None, shaft_angle_deg=None, collective_deg=N
         climb_rate_m_s=[climb_rate_m_s if climb_rate_m_s is not None else f.climb_rate])
     _size(axes, MAX_FORWARD_POINTS, "speed_m_s")
     flat = _grid(**axes)
-    cond = _conditions(study, flat["speed_m_s"], np.radians(flat["shaft_angle_deg"]), flat["climb_rate_m_s"],
-                       flat["altitude_m"])
-    theta1c, theta1s = np.radians(flat["cyclic_lat_deg"]), np.radians(flat["cyclic_lon_deg"])
+    cond = _conditions(study, flat["speed_m_s"], _radians(flat, "shaft_angle_deg", shaft_angle_deg, f.shaft_angle),
+                       flat["climb_rate_m_s"], flat["altitude_m"])
+    theta1c = _radians(flat, "cyclic_lat_deg", cyclic_lat_deg is not None, f.cyclic_lat)
+    theta1s = _radians(flat, "cyclic_lon_deg", cyclic_lon_deg is not None, f.cyclic_lon)
     common = dict(rotor=study.rotor, options=study.forward, flap=study.flap)
     if trim == "none":
-        sol = in_blocks(solve_forward, cond,
-                        {"collective": np.radians(flat["collective_deg"]), "theta1c": theta1c, "theta1s": theta1s},
+        collective = _radians(flat, "collective_deg", collective_deg, study.flight.collective)
+        sol = in_blocks(solve_forward, cond, {"collective": collective, "theta1c": theta1c, "theta1s": theta1s},
                         progress, **common)
     else:
         sol = in_blocks(trim_wind_tunnel, cond,

@@ -55,6 +55,12 @@ def _grid(**axes):
     return {k: g.ravel() for k, g in zip(axes, grids)}
 
 
+def _radians(flat: dict, key: str, given, base: float):
+    """The grid axis key [rad] of the flat grid: the given degrees converted once, or, where the
+    axis was not given, the study's own base value base [rad] (no round trip through degrees)."""
+    return np.radians(flat[key]) if given else np.full(flat[key].shape, base)
+
+
 def _size(axes: dict, limit: int, key: str) -> int:
     total = math.prod(len(v) for v in axes.values())
     if total > limit:
@@ -261,15 +267,16 @@ def autorotation(study: Study, collective_deg=None, altitude_m=None) -> Performa
     from helicalc.performance.autorotation import JUMP, NONE_FOUND, NOT_CONVERGED, autorotation_rate
     from helicalc.theory.momentum import hover_induced_velocity
 
-    if collective_deg is None:
-        collective_deg = [math.degrees(study.base_collective())]
+    given = collective_deg is not None
+    if not given:
+        collective_deg = [study.base_collective_deg()]
     axes = _validated(collective_deg=collective_deg, altitude_m=altitude_m or [study.flight.altitude])
     total = _size(axes, MAX_TRIM_POINTS, "collective_deg")
     flat = _grid(**axes)
     density, sound = _atmosphere(study, flat["altitude_m"])
     omega = study.flight.omega
-    result = autorotation_rate(study.rotor, np.radians(flat["collective_deg"]), omega, density, sound,
-                               study.options)
+    result = autorotation_rate(study.rotor, _radians(flat, "collective_deg", given, study.flight.collective), omega,
+                               density, sound, study.options)
     perf = result.solution.performance
     hover = result.hover.performance
     rows = []
@@ -360,7 +367,7 @@ def check(study: Study, weight_kg: float | None = None) -> CheckResult:
         solution = solve_axial(study, climb_rate_m_s=0.0).solution
         if not bool(solution.converged[0]):
             return CheckResult([], "", 0, [], "not converged", "the hover did not converge")
-        condition = f"hover at collective {math.degrees(study.base_collective()):g} deg"
+        condition = f"hover at collective {study.base_collective_deg():g} deg"
     checks = design_checks(study, solution, 0, weight_kg)
     rows = []
     for c in checks:

@@ -10,14 +10,12 @@ before the physics core sees it.
 
 from helicalc.config.build import (
     OVERRIDE_KEYS,
-    Case,
     Flight,
     Study,
     air_state,
     build_engine,
     build_rotor,
     build_tail_rotor,
-    load_case,
     load_flight_file,
     load_rotor_file,
     load_study,
@@ -45,10 +43,10 @@ from helicalc.config.schema import (
 )
 
 __all__ = [
-    "GRID_AXES", "MAX_GRID_POINTS", "OVERRIDE_KEYS", "THIN_AIRFOIL_DEFAULTS", "Case", "ConfigError",
+    "GRID_AXES", "MAX_GRID_POINTS", "OVERRIDE_KEYS", "THIN_AIRFOIL_DEFAULTS", "ConfigError",
     "Distribution", "EngineSection", "Flight", "FlightFile", "FlightSection", "Grid", "LinearAirfoil",
     "RangeSyntaxError", "RotorFile", "RotorSection", "RotorSpeed", "SolverSection", "Study",
     "TailRotorSection", "air_state", "build_engine", "build_rotor", "build_tail_rotor", "first_error",
-    "load_case", "load_flight_file", "load_rotor_file", "load_study", "parse_range",
+    "load_flight_file", "load_rotor_file", "load_study", "parse_range",
     "polar_compressibility", "read_toml", "resolve_source",
 ]

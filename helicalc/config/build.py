@@ -57,7 +57,9 @@ class Flight:
     """A resolved operating condition (SI and radians): collective [rad] (None when no file
     or option gives it: commands that find it, such as trim, need none), climb_rate [m/s],
     omega [rad/s], altitude [m], isa_offset [K], density [kg/m^3] or None (ISA),
-    temperature [K] or None (ISA)."""
+    temperature [K] or None (ISA), forward_speed [m/s], shaft_angle, cyclic_lon, cyclic_lat
+    [rad]; collective_deg [deg]: the collective as the file or option gave it, which the
+    records echo (the physics takes collective, converted once from it)."""
 
     collective: float | None
     climb_rate: float
@@ -70,6 +72,7 @@ class Flight:
     shaft_angle: float = 0.0
     cyclic_lon: float = 0.0
     cyclic_lat: float = 0.0
+    collective_deg: float | None = None
 
 
 @dataclass(frozen=True)
@@ -127,6 +130,12 @@ class Study:
                               "missing: give it in [flight], a --flight file or --collective")
         return self.flight.collective
 
+    def base_collective_deg(self) -> float:
+        """The base condition's collective as given [deg] (what the records echo);
+        ConfigError when no file or override gives one."""
+        self.base_collective()
+        return self.flight.collective_deg
+
     def conditions(self, collective=None, climb_rate=None, omega=None, altitude=None) -> OperatingConditions:
         """OperatingConditions (SI) for scalars or arrays of collective [rad], climb_rate [m/s],
         omega [rad/s], altitude [m]; each one not given is the base condition's."""
@@ -157,28 +166,26 @@ class Study:
         flat = dict(zip(keys, (v[i] for v, i in zip(values_of, np.unravel_index(points, shape))))) if keys else {}
         n = points.size
         f = self.flight
-        base = {
-            "collective_deg": None if f.collective is None else math.degrees(f.collective),
-            "climb_rate_m_s": f.climb_rate, "rpm": f.omega / RPM_TO_RAD_S, "altitude_m": f.altitude,
-        }
-        values = {}
-        for key, value in base.items():
-            values[key] = flat[key] if key in flat else (None if value is None else np.full(n, value))
-        collective = None if values["collective_deg"] is None else np.radians(values["collective_deg"])
+        # the physics takes the swept values converted once and the base condition's own SI
+        # values; the records echo the inputs in their units (a base collective as given)
+        collective = (np.radians(flat["collective_deg"]) if "collective_deg" in flat
+                      else None if f.collective is None else np.full(n, f.collective))
+        climb_rate = flat["climb_rate_m_s"] if "climb_rate_m_s" in flat else np.full(n, f.climb_rate)
         omega = flat["rpm"] * RPM_TO_RAD_S if "rpm" in flat else f.omega
-        cond = self.conditions(collective, values["climb_rate_m_s"], omega, values["altitude_m"])
+        altitude = flat["altitude_m"] if "altitude_m" in flat else np.full(n, f.altitude)
+        cond = self.conditions(collective, climb_rate, omega, altitude)
         # the tip Mach number depends on each point's speed of sound: checked here, where every
         # solve and sweep passes (a grid rpm value names "rpm"; the base speed its own key)
         key, where = ("rpm", None) if "rpm" in flat else (self.speed_key, self.speed_path)
         check_rotor_speed(where, key, cond.omega, self.rotor.radius, cond.speed_of_sound)
-        if "collective_deg" not in flat:  # the base value as the file gives it (no float noise)
-            values["collective_deg"] = np.full(n, round(math.degrees(self.base_collective()), 10))
-        if "rpm" not in flat:
-            values["rpm"] = cond.omega / RPM_TO_RAD_S
+        values = {
+            "collective_deg": flat["collective_deg"] if "collective_deg" in flat else np.full(n, f.collective_deg),
+            "climb_rate_m_s": climb_rate,
+            "rpm": flat["rpm"] if "rpm" in flat else cond.omega / RPM_TO_RAD_S,
+            "altitude_m": altitude,
+        }
         return cond, values
 
-
-Case = Study  # the first version's name
 
 # The slowest rotors that fly, human-powered helicopters, turn their tips at roughly 10 to
 # 20 m/s; below half the lowest of those no rotor of any size lifts anything (the dynamic
@@ -491,6 +498,7 @@ def load_study(source=None, flight_path=None, **overrides) -> Study:
         shaft_angle=math.radians(flight.get("shaft_angle_deg", 0.0)),
         cyclic_lon=math.radians(flight.get("cyclic_lon_deg", 0.0)),
         cyclic_lat=math.radians(flight.get("cyclic_lat_deg", 0.0)),
+        collective_deg=collective,
     )
     rotor, airfoil_label, polar_name = build_rotor(section, rotor_path)
     if solver.get("root_loss") == "prandtl" and section.root_cutout_m <= 0:
@@ -525,9 +533,3 @@ def load_study(source=None, flight_path=None, **overrides) -> Study:
     check_rotor_speed(speed_path, speed_key, omega, section.radius_m, air.speed_of_sound)
     return study
 
-
-def load_case(rotor_path, flight_path=None, overrides: dict | None = None,
-              solver_overrides: dict | None = None) -> Study:
-    """The first version's loader: load_study with the [flight] (plus "rpm") and [solver]
-    overrides as two dicts."""
-    return load_study(rotor_path, flight_path, **(overrides or {}), **(solver_overrides or {}))

@@ -240,10 +240,10 @@ def load_case_spec(name: str, directory: Path | None = None) -> CaseSpec:
 
 
 def load_rotor_case(path: Path):
-    """The helicalc Case (rotor, flight, options) of a series' rotor file."""
-    from helicalc.config import load_case
+    """The helicalc Study (rotor, flight, options) of a series' rotor file."""
+    from helicalc.config import load_study
 
-    return load_case(path)
+    return load_study(path)
 
 
 def castles_gray_run4() -> dict:
