@@ -83,7 +83,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from helicalc.models import lookup
+from helicalc.registry import lookup
 from helicalc.theory import descent
 from helicalc.theory.rootfind import find_roots
 

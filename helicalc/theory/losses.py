@@ -22,7 +22,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from helicalc.models import lookup
+from helicalc.registry import lookup
 
 _TINY_SIN = 1e-300  # [-] |sin(phi)| floor: the exponent stays finite at phi = 0 (F -> 1 there)
 _TWO_OVER_PI = 2.0 / np.pi

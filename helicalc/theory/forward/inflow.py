@@ -40,7 +40,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from helicalc.models import lookup
+from helicalc.registry import lookup
 from helicalc.theory.rootfind import find_roots
 
 # first-sign-change search of the annulus balance, outward from lambda_i = 0 [-]

@@ -12,7 +12,7 @@ from typing import ClassVar
 import numpy as np
 
 from helicalc.atmosphere import SEA_LEVEL_DENSITY
-from helicalc.models import lookup
+from helicalc.registry import lookup
 from helicalc.results import output
 from helicalc.rotor import REFERENCE_STATION, Rotor
 from helicalc.theory.bemt.options import BemtOptions
