@@ -8,6 +8,7 @@
 | forward_inflow | solver.forward_inflow | uniform, linear, annulus | helicalc/theory/forward/inflow.py |
 | flapping | solver.flapping | hinged, none | helicalc/theory/forward/options.py |
 | compressibility | rotor.compressibility, a polar's own rule | none, prandtl-glauert, karman-tsien, compressible-stall | helicalc/airfoil/compressibility.py |
+| method | solver.method | bemt | helicalc/methods/ |
 
 The pydantic Literals of the file schema, the CLI's choices and the docs'
 lists are generated from here (``choices(kind)``); the solver receives the
@@ -27,7 +28,7 @@ def _defaults() -> dict:
     from helicalc.theory.forward.options import ForwardOptions
 
     options, forward = BemtOptions(), ForwardOptions()
-    out = {kind: getattr(options, kind).name for kind in ("tip_loss", "root_loss", "inflow")}
+    out = {kind: getattr(options, kind).name for kind in ("tip_loss", "root_loss", "inflow", "method")}
     out.update(forward_inflow=forward.inflow.name, flapping=forward.flapping.name)
     return out
 

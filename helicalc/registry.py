@@ -18,6 +18,7 @@ KINDS = {  # kind -> (module, registry): imported only when the kind is asked fo
     "forward_inflow": ("helicalc.theory.forward.inflow", "FORWARD_INFLOW_MODELS"),
     "flapping": ("helicalc.theory.forward.options", "FLAPPING_MODELS"),
     "compressibility": ("helicalc.airfoil.compressibility", "COMPRESSIBILITY"),
+    "method": ("helicalc.methods", "METHODS"),
 }
 """The kinds of model choice, in the order of the listing (``helicalc models``)."""
 

@@ -1,4 +1,4 @@
-"""The import graph of helicalc/: no cycle.
+"""The import graph of helicalc/: no cycle, and the solvers taken by one module only.
 
 The imports are read from the source with ast, those inside functions included (an import
 cycle that only closes at call time is still a cycle of the design). Each rule is checked on
@@ -13,6 +13,18 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "helicalc"
+
+BEMT_SOLVE = ("helicalc.theory.bemt.solve", "helicalc.theory.bemt", ("solve", "solve_blocks"))
+"""The BEMT solve: its module, and the package that re-exports it with the names it does."""
+FORWARD_SOLVES = ("helicalc.theory.forward.solve", "helicalc.theory.forward",
+                  ("solve_forward", "trim_wind_tunnel", "trim_propulsive", "trim_autorotation"))
+"""The forward-flight solves and trims (helicalc.theory.forward.solve; the package re-exports
+them). Its helpers (in_blocks, ForwardConditions, ...) are not solves."""
+
+BEMT_SOLVE_CALLERS_TO_REWIRE = {"helicalc.commands.theory"}
+"""Modules outside helicalc/theory/ that still take the BEMT solve directly besides the seam's
+method (helicalc.methods.bemt), each to be moved onto helicalc.methods.solve. Empty it as they
+are; the test fails while a module listed here no longer needs to be."""
 
 
 def modules(root: Path) -> dict[str, Path]:
@@ -106,8 +118,36 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return groups
 
 
+def takers(root: Path, solver: tuple[str, str, tuple[str, ...]], outside: str) -> set[str]:
+    """The modules not under the package `outside` that import the solver itself: its module
+    (`import m`, `from package import m`) or one of its names (from m, or from the package
+    that re-exports them)."""
+    module, package, names = solver
+    leaf = module.rpartition(".")[2]
+    out = set()
+    for name, path in modules(root).items():
+        if name == outside or name.startswith(outside + "."):
+            continue
+        for source, imported in imports(name, path):
+            if ((imported is None and (source == module or source.startswith(module + ".")))
+                    or (source in (module, package) and imported in names)
+                    or (source == package and imported == leaf)):
+                out.add(name)
+    return out
+
+
 def test_helicalc_has_no_import_cycle():
     assert cycles(import_graph(PACKAGE)) == []
+
+
+def test_at_most_one_module_outside_theory_takes_the_bemt_solve():
+    found = takers(PACKAGE, BEMT_SOLVE, "helicalc.theory")
+    assert found >= BEMT_SOLVE_CALLERS_TO_REWIRE, "rewired: remove them from BEMT_SOLVE_CALLERS_TO_REWIRE"
+    assert found - BEMT_SOLVE_CALLERS_TO_REWIRE == {"helicalc.methods.bemt"}
+
+
+def test_at_most_one_module_outside_theory_takes_the_forward_solves():
+    assert takers(PACKAGE, FORWARD_SOLVES, "helicalc.theory") == {"helicalc.methods.bemt"}
 
 
 # ----------------------------------------------------------------------------- the rules fail
@@ -134,3 +174,33 @@ def _package(tmp_path: Path, files: dict[str, str]) -> Path:
 ])
 def test_a_cycle_is_found(tmp_path, files, expected):
     assert cycles(import_graph(_package(tmp_path, files))) == expected
+
+
+@pytest.mark.parametrize("source, takes", [
+    ("from helicalc.theory.bemt import solve\n", True),
+    ("def f():\n    from helicalc.theory.bemt.solve import solve\n", True),
+    ("import helicalc.theory.bemt.solve\n", True),
+    ("from helicalc.theory.bemt import solve_blocks as blocks\n", True),
+    ("from ..theory.bemt import solve\n", True),
+    ("from helicalc.theory.bemt import BemtOptions\n", False),
+    ("from helicalc.methods import solve\n", False),
+])
+def test_a_module_taking_the_bemt_solve_is_found(tmp_path, source, takes):
+    root = _package(tmp_path, {"theory/bemt/solve.py": "def solve(): ...\n", "api/axial.py": source,
+                               "theory/user.py": "from helicalc.theory.bemt import solve\n"})
+    assert takers(root, BEMT_SOLVE, "helicalc.theory") == ({"helicalc.api.axial"} if takes else set())
+
+
+@pytest.mark.parametrize("source, takes", [
+    ("from helicalc.theory.forward import trim_propulsive\n", True),
+    ("def f():\n    from helicalc.theory.forward.solve import solve_forward\n", True),
+    ("import helicalc.theory.forward.solve\n", True),  # the solve module itself
+    ("from helicalc.theory.forward import solve\n", True),
+    ("from helicalc.theory.forward.solve import in_blocks\n", False),  # a helper, not a solve
+    ("from helicalc.theory.forward import ForwardConditions\n", False),
+    ("from helicalc.methods import trim_propulsive\n", False),
+])
+def test_a_module_taking_a_forward_solve_is_found(tmp_path, source, takes):
+    root = _package(tmp_path, {"theory/forward/solve.py": "def solve_forward(): ...\n",
+                               "api/forward.py": source})
+    assert takers(root, FORWARD_SOLVES, "helicalc.theory") == ({"helicalc.api.forward"} if takes else set())

@@ -48,6 +48,22 @@ def readme_examples() -> list[tuple[str, str]]:
 
 EXAMPLES = readme_examples()
 
+README_ROWS_TO_ADD = {
+    "helicalc models": ["│ method          │ bemt               │ default │ blade-element momentum theory (notes ch. 4-5); in forward flight the disc trimmed by Newton                     │"],
+}
+"""Table rows an example prints that its README block does not show yet (inserted before the
+table's bottom line): the README's rewrite takes them, and then this is emptied."""
+
+
+def shown_with_rows_to_add(command: str, shown: str) -> str:
+    """shown, the README's output of command, with its README_ROWS_TO_ADD before the last line."""
+    rows = README_ROWS_TO_ADD.get(command)
+    if not rows:
+        return shown
+    assert not any(row in shown for row in rows), "the README shows them now: empty README_ROWS_TO_ADD"
+    lines = shown.rstrip("\n").split("\n")
+    return "\n".join(lines[:-1] + rows + lines[-1:]) + "\n"
+
 NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 LAST_BITS = 1e-12  # relative: the SIMD kernels' last-place differences (module docstring)
 
@@ -83,6 +99,7 @@ def test_readme_example_prints_what_the_readme_shows(command, expected, helicalc
     proc = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path, env=env,
                           capture_output=True, text=True, encoding="utf-8", timeout=120)
     assert proc.returncode == 0, proc.stderr
+    expected = shown_with_rows_to_add(command, expected)
     assert proc.stdout == expected or same_but_last_bits(proc.stdout, expected), proc.stdout
     assert list(tmp_path.iterdir()) == []  # nothing written beside the user's files
 

@@ -26,7 +26,8 @@ def load(source=None, flight=None, **overrides) -> Study:
     climb_rate_m_s [m/s], altitude_m [m], isa_offset_c [K], density_kg_m3
     [kg/m^3], temperature_c [deg C]), the rotor speed (rpm [rpm] or
     tip_speed_m_s [m/s]) and [solver] keys (stations, tip_loss, root_loss,
-    swirl, contraction_ratio, inflow), the same names and limits as the files.
+    swirl, contraction_ratio, inflow, method: the solution method, "bemt"), the
+    same names and limits as the files.
     Raises helicalc.ConfigError (file, key, what is allowed).
     """
     return load_study(source, flight, **overrides)

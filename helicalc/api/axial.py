@@ -11,7 +11,7 @@ from helicalc.api.result import AxialResult
 from helicalc.config.build import Study
 from helicalc.config.errors import ConfigError, first_error
 from helicalc.config.schema import GRID_AXES, MAX_GRID_POINTS, Grid
-from helicalc.theory.bemt import solve as bemt_solve
+from helicalc import methods
 from helicalc.theory.bemt.grid import reference_reynolds
 
 MAX_RESULT_VALUES = 20_000_000  # [-] points x stations held at once: the spanwise results are a dozen such arrays
@@ -111,7 +111,7 @@ def solve_axial(study: Study, progress: Callable[[int, int], None] | None = None
     if spanwise:
         check_result_size(total, study.options.stations)
     conditions, values = study.grid_conditions(axes)
-    solution = bemt_solve(study.rotor, conditions, study.options, progress=progress, spanwise=spanwise)
+    solution = methods.solve(study.rotor, conditions, study.options, progress=progress, spanwise=spanwise)
     return _result(study, solution, values, tuple(axes))
 
 
@@ -125,5 +125,5 @@ def solve_axial_blocks(study: Study, block_points: int = 1024, **grid):
     step = max(int(block_points), 1)
     for start in range(0, total, step):
         conditions, values = study.grid_conditions(axes, slice(start, min(start + step, total)))
-        solution = bemt_solve(study.rotor, conditions, study.options)
+        solution = methods.solve(study.rotor, conditions, study.options)
         yield _result(study, solution, values, tuple(axes))

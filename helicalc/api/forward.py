@@ -77,7 +77,7 @@ def forward(study: Study, speed_m_s=None, shaft_angle_deg=None, collective_deg=N
     trim="wind-tunnel", the collective (and, hinged, the cyclic for zero first-harmonic
     flapping) that give thrust_n [N]. progress(done, total) is called after each block of
     points (helicalc.theory.forward.solve.in_blocks)."""
-    from helicalc.theory.forward import solve_forward, trim_wind_tunnel
+    from helicalc.methods import solve_forward, trim_wind_tunnel
     from helicalc.theory.forward.solve import in_blocks
 
     if trim not in TRIM_CHOICES:
@@ -199,7 +199,7 @@ def disc(study: Study, speed_m_s, trim: str = "none", thrust_n=None, weight_kg=N
     collective_deg, cyclic_lon_deg, cyclic_lat_deg), "wind-tunnel" (thrust_n [N]) or
     "helicopter" (the propulsive trim of [helicopter], at weight_kg [kg] or its mass).
     Returns (rows, the points' ForwardSolution records)."""
-    from helicalc.theory.forward import solve_forward, trim_propulsive, trim_wind_tunnel
+    from helicalc.methods import solve_forward, trim_propulsive, trim_wind_tunnel
 
     f = study.flight
     speeds = _forward_axes(speed_m_s=speed_m_s)["speed_m_s"]

@@ -57,6 +57,7 @@ InflowName = Literal[models.choices("inflow")]
 Compressibility = Literal[models.choices("compressibility")]
 ForwardInflowName = Literal[models.choices("forward_inflow")]
 FlappingName = Literal[models.choices("flapping")]
+MethodName = Literal[models.choices("method")]
 
 
 class _Strict(BaseModel):
@@ -250,6 +251,7 @@ class SolverSection(_Strict):
     forward_inflow: ForwardInflowName | None = None
     azimuths: Azimuths | None = None
     flapping: FlappingName | None = None
+    method: MethodName | None = None
 
 
 FORWARD_SOLVER_KEYS = ("forward_inflow", "azimuths", "flapping")

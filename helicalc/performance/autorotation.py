@@ -8,12 +8,13 @@ given collective and rotor speed, the autorotation rate V_z < 0 is the root of
 
     C_P(V_z) = P / (rho pi R^2 (Omega R)^3) = 0.
 
-The BEMT is solved on a grid of descent rates V_z / (Omega R) from 0 down to
--DESCENT_GRID_END (all collectives and altitudes in one solve); the bracket is
-the first grid interval, going down from hover, where the power changes sign
-from positive to not positive; the Chandrupatla root finder
-(helicalc.theory.rootfind.find_roots) closes it, its residual calling the
-BEMT on the points still running. The thrust there is the weight the rotor
+The rotor is solved (helicalc.methods.solve, the BEMT by default) on a grid
+of descent rates V_z / (Omega R) from 0 down to -DESCENT_GRID_END (all
+collectives and altitudes in one solve); the bracket is the first grid
+interval, going down from hover, where the power changes sign from positive
+to not positive; the Chandrupatla root finder
+(helicalc.theory.rootfind.find_roots) closes it, its residual calling that
+solve on the points still running. The thrust there is the weight the rotor
 carries in that autorotation (T / g).
 
 The result is only as good as the BEMT in descent: the autorotative state
@@ -40,7 +41,8 @@ import numpy as np
 
 from helicalc.results import OperatingConditions, RotorSolution
 from helicalc.rotor import Rotor
-from helicalc.theory.bemt import BemtOptions, solve
+from helicalc.methods import solve
+from helicalc.theory.bemt import BemtOptions
 from helicalc.theory.rootfind import find_roots
 
 from .trim import mask_solution

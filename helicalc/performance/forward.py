@@ -29,13 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from helicalc.theory.forward import (
-    BladeFlap,
-    ForwardConditions,
-    ForwardOptions,
-    trim_propulsive,
-    trim_wind_tunnel,
-)
+from helicalc.methods import trim_propulsive, trim_wind_tunnel
+from helicalc.theory.forward import BladeFlap, ForwardConditions, ForwardOptions
 from helicalc.theory.forward.solve import in_blocks
 
 from .power import PowerBudget, power_budget

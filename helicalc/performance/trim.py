@@ -1,14 +1,15 @@
 """Collective trim: the collective at which thrust equals a required thrust.
 
 For every operating point (required thrust, climb rate, rotor speed, air) the
-rotor is solved by the BEMT on a coarse collective grid (COLLECTIVE_GRID, one
-solve for all points; points sharing a climb rate, rotor speed and air share
-their grid solve). Along the grid the thrust rises with collective up to
+rotor is solved (helicalc.methods.solve: the options' method, the BEMT by
+default) on a coarse collective grid (COLLECTIVE_GRID, one solve for all
+points; points sharing a climb rate, rotor speed and air share their grid
+solve). Along the grid the thrust rises with collective up to
 stall, the first grid collective after which it stops rising; the bracket is
 the grid interval, below stall, where thrust first reaches the demand. The
 bracket is then closed by the vectorised Chandrupatla root finder
 (helicalc.theory.rootfind.find_roots) whose residual, T / T_required - 1,
-calls the BEMT solve on the points still running.
+calls that solve on the points still running.
 
 A point is
 - TRIMMED: the root was found and the BEMT at the returned collective gives
@@ -35,7 +36,8 @@ import numpy as np
 from helicalc.atmosphere import GRAVITY
 from helicalc.results import OperatingConditions, RotorSolution
 from helicalc.rotor import Rotor
-from helicalc.theory.bemt import BemtOptions, solve
+from helicalc.methods import solve
+from helicalc.theory.bemt import BemtOptions
 from helicalc.theory.rootfind import find_roots
 
 COLLECTIVE_GRID = np.radians(np.arange(-10.0, 40.0 + 0.5, 1.0))  # [rad] theta_75, -10 to 40 deg

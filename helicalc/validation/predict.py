@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from helicalc.theory.bemt import solve
+from helicalc.methods import solve
 from helicalc.validation.loader import Series, load_rotor_case
 
 DESCENT_GRID_DEG = np.arange(-2.0, 16.0001, 0.25)  # [deg] collectives searched for the trim to C_T
@@ -142,7 +142,8 @@ def _forward_autorotation(series: Series, case) -> Prediction:
     flight speed is mu Omega R / cos(alpha) with the row's measured angle of attack (the
     shaft tilted back; AUTOROTATION_ALPHA_GUESS_DEG where the row has none), which is also
     the first guess of the trim."""
-    from helicalc.theory.forward import ForwardConditions, trim_autorotation
+    from helicalc.methods import trim_autorotation
+    from helicalc.theory.forward import ForwardConditions
 
     omega = _omega(series, case)
     mu = series.column_or_value("advance_ratio")

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from helicalc import registry
 from helicalc.results import output, output_columns
 from helicalc.theory.inflow import AnnulusMomentum, inflow_model
 from helicalc.theory.losses import NoLoss, PrandtlLoss, loss_model
@@ -33,7 +34,9 @@ class BemtOptions:
     the root finder; chunk_points: operating points solved per vectorised
     block (progress is reported per block); None: about BLOCK_ELEMENTS elements
     (points x stations) per block, at least one point (the answers do not
-    depend on it: every element is solved on its own).
+    depend on it: every element is solved on its own); method: the solution
+    method object (helicalc.methods, the registry kind "method"; name accepted)
+    that helicalc.methods.solve hands these options to.
     """
 
     stations: int = output("stations", "blade stations", "-", "", default=100)
@@ -47,12 +50,14 @@ class BemtOptions:
     residual_tolerance: float = 1e-8
     max_iterations: int = 100
     chunk_points: int | None = None
+    method: object = "bemt"
 
     def __post_init__(self):
         try:
             object.__setattr__(self, "tip_loss", loss_model(self.tip_loss))
             object.__setattr__(self, "root_loss", loss_model(self.root_loss))
             object.__setattr__(self, "inflow", inflow_model(self.inflow))
+            object.__setattr__(self, "method", registry.get("method", self.method))
         except ValueError as exc:
             raise ValueError(str(exc)) from None
         if not 0 < self.contraction_ratio <= 1:
