@@ -7,11 +7,11 @@ from collections.abc import Callable
 import numpy as np
 from pydantic import ValidationError
 
+from helicalc import methods
 from helicalc.api.result import AxialResult
 from helicalc.config.build import Study
 from helicalc.config.errors import ConfigError, first_error
 from helicalc.config.schema import GRID_AXES, MAX_GRID_POINTS, Grid
-from helicalc import methods
 from helicalc.theory.bemt.grid import reference_reynolds
 
 MAX_RESULT_VALUES = 20_000_000  # [-] points x stations held at once: the spanwise results are a dozen such arrays
