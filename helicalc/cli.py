@@ -95,9 +95,12 @@ def _main(
 # ----------------------------------------------------------------------------- single point
 
 def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwise: bool):
-    from helicalc import render
     from helicalc.api import solve
     from helicalc.api.runs import point_notes
+    from helicalc.output.columns import CONDITION_COLUMNS, SPANWISE, STATUS, TOTALS, model_columns
+    from helicalc.output.emit import emit
+    from helicalc.output.streams import message
+    from helicalc.output.table import print_quantity_table, print_row_table
 
     result = solve(study)
     warn_all(point_notes(study, result))
@@ -105,22 +108,22 @@ def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwi
     span = result.spanwise_rows(0) if spanwise else None
     data = dict(row, spanwise=span) if span is not None else row
     if span is not None:
-        conditions = [c.key for c in render.CONDITION_COLUMNS.values()]
-        model = [c.key for c in render.model_columns(study.options)]
-        keys = conditions + [c.key for c in render.SPANWISE] + ["converged"] + model
+        conditions = [c.key for c in CONDITION_COLUMNS.values()]
+        model = [c.key for c in model_columns(study.options)]
+        keys = conditions + [c.key for c in SPANWISE] + ["converged"] + model
         csv_rows = [{**{k: row[k] for k in conditions + model}, **s} for s in span]
     else:
         keys, csv_rows = list(result.keys), [row]
-    if render.emit(data, csv_rows, keys, json_out, csv_out):
-        render.print_quantity_table(
+    if emit(data, csv_rows, keys, json_out, csv_out):
+        print_quantity_table(
             f"{title}: {header(study)}\n{flight_summary(study)}\n{method_summary(result)}",
-            row, list(render.STATUS) + list(render.TOTALS), sys.stdout,
+            row, list(STATUS) + list(TOTALS), sys.stdout,
         )
         if span is not None:
-            render.print_row_table("spanwise distribution", span, render.SPANWISE, sys.stdout)
+            print_row_table("spanwise distribution", span, SPANWISE, sys.stdout)
     code = report_unconverged([row])
     if code:
-        render.message(f"failed stations (index from the root): {row['failed_stations']}")
+        message(f"failed stations (index from the root): {row['failed_stations']}")
         raise typer.Exit(code)
 
 
@@ -130,20 +133,20 @@ SWEEP_TABLE_TOTALS = ("thrust_n", "power_w", "ct", "cp", "figure_of_merit")
 def axial_columns() -> list:
     """Every column of the axial commands' records (the conditions, status, totals and how
     they were computed): where their --require keys come from."""
-    from helicalc import render
+    from helicalc.output.columns import CONDITION_COLUMNS, STATUS, TOTALS, model_columns
     from helicalc.theory.bemt.options import BemtOptions
 
-    return (list(render.CONDITION_COLUMNS.values()) + list(render.STATUS) + list(render.TOTALS)
-            + list(render.model_columns(BemtOptions())))
+    return (list(CONDITION_COLUMNS.values()) + list(STATUS) + list(TOTALS)
+            + list(model_columns(BemtOptions())))
 
 
 def axial_table_columns(conditions) -> list:
     """The columns of an axial table of several points: the conditions given, the status, a
     few totals."""
-    from helicalc import render
+    from helicalc.output.columns import CONDITION_COLUMNS, STATUS, TOTALS
 
-    return ([render.CONDITION_COLUMNS[k] for k in conditions] + list(render.STATUS)
-            + [c for c in render.TOTALS if c.key in SWEEP_TABLE_TOTALS])
+    return ([CONDITION_COLUMNS[k] for k in conditions] + list(STATUS)
+            + [c for c in TOTALS if c.key in SWEEP_TABLE_TOTALS])
 
 
 def _point_command(name: str, title: str, rotors, flight, options: tuple, spanwise: bool, json_out: bool,
@@ -250,8 +253,11 @@ def sweep(
     from contextlib import ExitStack
     from functools import partial
 
-    from helicalc import render
     from helicalc.api import runs, solve_blocks
+    from helicalc.output.emit import CsvWriter, JsonListWriter
+    from helicalc.output.files import open_output
+    from helicalc.output.streams import message_out
+    from helicalc.output.table import RowTableWriter
 
     axes = {}
     for key, text, name in (("collective_deg", collective, "--collective"), ("climb_rate_m_s", vz, "--vz"),
@@ -274,18 +280,18 @@ def sweep(
     summary = runs.SweepSummary(axes)
     table_out = None
     with Progress(total) as progress, ExitStack() as outputs:
-        csv_sink = outputs.enter_context(render.open_output(csv_out)) if csv_out is not None else None
-        json_list = render.JsonListWriter(outputs.enter_context(render.open_output("-"))) if json_out else None
+        csv_sink = outputs.enter_context(open_output(csv_out)) if csv_out is not None else None
+        json_list = JsonListWriter(outputs.enter_context(open_output("-"))) if json_out else None
         csv_writer = None
         for block in solve_blocks(study, block_points=SWEEP_BLOCK_POINTS, **axes):
             columns = block.columns()
             if csv_sink is not None:
-                csv_writer = csv_writer or render.CsvWriter(csv_sink, list(block.keys))
+                csv_writer = csv_writer or CsvWriter(csv_sink, list(block.keys))
                 csv_writer.write_columns(columns)
             summary.add(block, columns)
             if table and not summary_only:
-                table_out = table_out or render.RowTableWriter(_sweep_title(study, summary),
-                                                               axial_table_columns(axes), sys.stdout)
+                table_out = table_out or RowTableWriter(_sweep_title(study, summary),
+                                                        axial_table_columns(axes), sys.stdout)
             if json_list is not None or table_out is not None:
                 rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
                 if json_list is not None:
@@ -299,7 +305,7 @@ def sweep(
     if table_out is not None:
         table_out.close()
     elif summary_only:
-        render.message_out(f"{_sweep_title(study, summary)}\n{summary.text(csv_out)}")
+        message_out(f"{_sweep_title(study, summary)}\n{summary.text(csv_out)}")
     code = report_unconverged(bad=summary.points - summary.converged, total=summary.points)
     if code:
         raise typer.Exit(code)
@@ -322,9 +328,11 @@ CONFIG_COLUMNS_KEYS = ("name", "rotor", "blades", "radius_m", "airfoil", "file")
 @handles_input_errors
 def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
     """List the bundled rotor files: each name works wherever a rotor file is accepted."""
-    from helicalc import render
     from helicalc.api import bundled_configs
     from helicalc.config import load_rotor_file
+    from helicalc.output.columns import Column
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_row_table
 
     rows = []
     for name, path in bundled_configs().items():
@@ -332,29 +340,32 @@ def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
         airfoil = section.airfoil if isinstance(section.airfoil, str) else section.airfoil.model
         rows.append({"name": name, "rotor": section.name, "blades": section.blades,
                      "radius_m": section.radius_m, "airfoil": airfoil, "file": str(path)})
-    if render.emit(rows, rows, list(CONFIG_COLUMNS_KEYS), json_out, csv_out):
-        columns = [render.Column("name", "name", "", ""), render.Column("rotor", "rotor", "", ""),
-                   render.Column("blades", "blades", "", ""), render.Column("radius_m", "radius", "m", ".4g"),
-                   render.Column("airfoil", "airfoil", "", "")]
-        render.print_row_table("bundled rotor files (helicalc hover NAME)", rows, columns, sys.stdout)
+    if emit(rows, rows, list(CONFIG_COLUMNS_KEYS), json_out, csv_out):
+        columns = [Column("name", "name", "", ""), Column("rotor", "rotor", "", ""),
+                   Column("blades", "blades", "", ""), Column("radius_m", "radius", "m", ".4g"),
+                   Column("airfoil", "airfoil", "", "")]
+        print_row_table("bundled rotor files (helicalc hover NAME)", rows, columns, sys.stdout)
 
 
 @app.command("models")
 @handles_input_errors
 def models_command(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
     """List the model choices (helicalc.models): each kind, its names, its default."""
-    from helicalc import models, render
+    from helicalc import models
+    from helicalc.output.columns import Column
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_row_table
 
     rows = models.describe()
     keys = ["kind", "name", "default", "summary"]
-    if render.emit(rows, rows, keys, json_out, csv_out):
+    if emit(rows, rows, keys, json_out, csv_out):
         shown = [dict(r, default="default" if r["default"] else "") for r in rows]
-        columns = [render.Column("kind", "kind", "", ""), render.Column("name", "name", "", ""),
-                   render.Column("default", "", "", ""), render.Column("summary", "model", "", "")]
-        render.print_row_table("model choices: file keys solver.tip_loss, solver.root_loss, solver.inflow, "
-                               "solver.forward_inflow, solver.flapping and rotor.compressibility (default: the "
-                               "polar file's own rule)", shown, columns,
-                               sys.stdout)
+        columns = [Column("kind", "kind", "", ""), Column("name", "name", "", ""),
+                   Column("default", "", "", ""), Column("summary", "model", "", "")]
+        print_row_table("model choices: file keys solver.tip_loss, solver.root_loss, solver.inflow, "
+                        "solver.forward_inflow, solver.flapping and rotor.compressibility (default: the "
+                        "polar file's own rule)", shown, columns,
+                        sys.stdout)
 
 
 def _register_groups() -> None:
@@ -426,9 +437,9 @@ def _usage_line(exc) -> str:
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """A Python warning (numpy's arithmetic warnings, ...) as one line on stderr, without the
     source line and the installation's paths."""
-    from helicalc import render
+    from helicalc.output import streams
 
-    render.message(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
+    streams.message(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
 
 
 def main() -> None:
@@ -444,32 +455,33 @@ def main() -> None:
     - a closed or failing stderr is not an error (render.standard_streams, render.message)."""
     import warnings
 
-    from helicalc import render
     from helicalc.commands.common import EXIT_BAD_INPUT, EXIT_BROKEN_PIPE, EXIT_INTERRUPTED
+    from helicalc.output.files import OutputError, PipeClosed
+    from helicalc.output.streams import message, standard_streams
 
     exceptions = _click_exceptions()
     code = 0
-    with render.standard_streams(), warnings.catch_warnings():
+    with standard_streams(), warnings.catch_warnings():
         warnings.showwarning = _show_warning
         try:
             code = _app_for(sys.argv[1:])(standalone_mode=False)
             sys.stdout.flush()
-        except render.PipeClosed:
+        except PipeClosed:
             code = EXIT_BROKEN_PIPE
         except getattr(exceptions, "NoArgsIsHelpError", ()) as exc:  # `helicalc`, `helicalc polar`: the help
             exc.show()
             code = exc.exit_code
         except exceptions.UsageError as exc:
-            render.message(_usage_line(exc))
+            message(_usage_line(exc))
             code = exc.exit_code
         except exceptions.ClickException as exc:
-            render.message(f"error: {exc.format_message()}")
+            message(f"error: {exc.format_message()}")
             code = exc.exit_code
         except typer.Abort:  # end of input at a prompt (helicalc has none) or Ctrl-C in one
             code = EXIT_INTERRUPTED
         except OSError as exc:  # outside a command (--version, --help to a closed stdout) or unforeseen
-            render.message(f"error: {exc}" if isinstance(exc, render.OutputError)
-                           else f"error: cannot write output: {exc.strerror or exc}")
+            message(f"error: {exc}" if isinstance(exc, OutputError)
+                    else f"error: cannot write output: {exc.strerror or exc}")
             code = EXIT_BAD_INPUT
     sys.exit(code if isinstance(code, int) else 0)
 

@@ -79,7 +79,7 @@ def flow_states_figure(rows, measured, path, title="flow states of axial flight"
     ax.legend(fontsize=7, loc="upper right")
     ax.grid(True, lw=0.3)
     fig.tight_layout()
-    from helicalc.render import save_figure
+    from helicalc.output.files import save_figure
 
     try:
         return save_figure(fig, path, dpi=120)

@@ -53,43 +53,6 @@ def plain(x):
     return x
 
 
-CONDITION_COLUMNS = (
-    Column("collective_deg", "collective", "deg", ".4g"),
-    Column("climb_rate_m_s", "climb rate", "m/s", ".4g"),
-    Column("rpm", "rotor speed", "rpm", ".5g"),
-    Column("altitude_m", "altitude", "m", ".5g"),
-    Column("density_kg_m3", "density", "kg/m^3", ".5g"),
-)
-"""The operating point of a row, in the output's units (the grid keys and the density)."""
-
-STATUS_COLUMNS = (
-    Column("converged", "converged", "", ""),
-    Column("flow_state", "flow state", "", ""),
-    Column("empirical", "empirical", "", ""),
-)
-"""Per point: converged; flow state (helicalc.theory.descent); empirical: some blade station
-used the empirical vortex-ring curve (RotorSolution.empirical)."""
-
-FAILED_STATIONS = Column("failed_stations", "failed stations", "", "")
-
-MULTIPLE_ROOTS = Column("multiple_roots", "several roots", "", "")
-"""Per point: some blade station's residual has more than one root, so the root rule
-(docs/method.md, "Solver") chose among them (RotorSolution.multiple_roots). Written at the end
-of a record (added after the other keys)."""
-
-SECTION_COLUMNS = (
-    Column("rotor", "rotor", "", ""),
-    Column("airfoil", "airfoil", "", ""),
-    Column("compressibility", "compressibility", "", ""),
-    Column("section_reynolds", "Re at 0.75 R", "-", ".4g"),
-    Column("polar_reynolds", "polar read at Re (0.75 R)", "-", ".4g"),
-)
-"""How a row was computed, with the solver options (BemtOptions.describe): the rotor's name,
-the section polar's name, its compressibility treatment, the section Reynolds number at
-0.75 R of the point and the Reynolds number of the table read there (null for an analytic
-section or a table of unknown Reynolds number)."""
-
-
 @dataclass(frozen=True)
 class OperatingConditions:
     """Operating points, each field broadcast to one shape (points,).

@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 import helicalc
-from helicalc import render
 from helicalc.api.result import flow_warnings
+from helicalc.output.emit import CsvWriter, JsonListWriter, to_csv, to_json
+from helicalc.output.files import open_output
 from helicalc.theory.bemt import solve, solve_blocks
 
 
@@ -59,18 +60,18 @@ def test_streamed_csv_and_json_are_the_whole_texts(study):
     rows = helicalc.solve(study, **GRID).rows()
     keys = list(rows[0])
     buffer = io.StringIO()
-    writer = render.CsvWriter(buffer, keys)
+    writer = CsvWriter(buffer, keys)
     for block in helicalc.solve_blocks(study, block_points=50, **GRID):
         writer.write_columns(block.columns())
-    assert buffer.getvalue() == render.to_csv(rows, keys)
+    assert buffer.getvalue() == to_csv(rows, keys)
     buffer = io.StringIO()
-    stream = render.JsonListWriter(buffer)
+    stream = JsonListWriter(buffer)
     stream.write(rows[:3])
     stream.write(rows[3:])
     stream.close()
-    assert buffer.getvalue() == render.to_json(rows)
+    assert buffer.getvalue() == to_json(rows)
     empty = io.StringIO()
-    render.JsonListWriter(empty).close()
+    JsonListWriter(empty).close()
     assert json.loads(empty.getvalue()) == []
 
 
@@ -96,11 +97,11 @@ def test_long_sweep_to_a_file_prints_a_summary(run_helicalc_inprocess, tmp_path)
 
 
 def test_long_sweep_table_is_printed_in_pages(run_helicalc_inprocess, monkeypatch):
-    """A sweep's table on stdout longer than a page (render.TABLE_PAGE_ROWS) is printed page
+    """A sweep's table on stdout longer than a page (output.table.TABLE_PAGE_ROWS) is printed page
     by page as the blocks are solved, each page with its header: memory does not grow."""
-    from helicalc import render
+    from helicalc.output import table
 
-    monkeypatch.setattr(render, "TABLE_PAGE_ROWS", 40)
+    monkeypatch.setattr(table, "TABLE_PAGE_ROWS", 40)
     proc = run_helicalc_inprocess("sweep", "caradonna_tung", "--stations", "20", "--vz", "0:10:0.1")
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.count("sweep: ") == 1 and proc.stdout.count("┃ climb rate") == 3
@@ -130,6 +131,6 @@ def test_sigterm_while_writing_leaves_no_temporary_file(helicalc_exe, cli_env, t
 
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="POSIX FIFOs")
 def test_devices_are_written_directly(tmp_path):
-    with render.open_output(os.devnull) as out:
+    with open_output(os.devnull) as out:
         out.write("x\n")
     assert list(tmp_path.iterdir()) == []

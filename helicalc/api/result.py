@@ -13,12 +13,14 @@ import math
 
 import numpy as np
 
-from helicalc.results import (
+from helicalc.output.columns import (
     CONDITION_COLUMNS,
     FAILED_STATIONS,
     MULTIPLE_ROOTS,
     SECTION_COLUMNS,
-    STATUS_COLUMNS,
+    STATUS,
+)
+from helicalc.results import (
     RotorPerformance,
     RotorSolution,
     SpanwiseDistribution,
@@ -70,7 +72,7 @@ class AxialResult:
     failed_stations (list per point); rotor, airfoil, compressibility,
     section_reynolds [-], polar_reynolds [-] and the solver options (stations,
     tip_loss, root_loss, swirl, contraction_ratio, inflow); multiple_roots (some station
-    has more than one root, results.MULTIPLE_ROOTS). ``keys`` lists them in
+    has more than one root, output.columns.MULTIPLE_ROOTS). ``keys`` lists them in
     record order (the swept grid keys first); ``solution`` is the core RotorSolution,
     ``study`` the Study it was solved for, ``swept`` the grid keys that were given.
     """
@@ -83,7 +85,7 @@ class AxialResult:
         perf = solution.performance
         ok = solution.converged
         columns: dict = {}
-        for col in CONDITION_COLUMNS:
+        for col in CONDITION_COLUMNS.values():
             if col.key in values:
                 columns[col.key] = np.asarray(values[col.key], dtype=float)
         columns["density_kg_m3"] = solution.conditions.density
@@ -93,8 +95,8 @@ class AxialResult:
         for name, col in TOTALS:
             columns[col.key] = np.where(ok, getattr(perf, name), np.nan)
         columns[FAILED_STATIONS.key] = [list(f) for f in solution.failed_stations]
-        self._point_keys = [k for k in self.swept] + [c.key for c in CONDITION_COLUMNS if c.key not in self.swept]
-        self._point_keys += [c.key for c in STATUS_COLUMNS] + [c.key for _, c in TOTALS] + [FAILED_STATIONS.key]
+        self._point_keys = [k for k in self.swept] + [c.key for c in CONDITION_COLUMNS.values() if c.key not in self.swept]
+        self._point_keys += [c.key for c in STATUS] + [c.key for _, c in TOTALS] + [FAILED_STATIONS.key]
         columns["section_reynolds"] = section_reynolds
         columns["polar_reynolds"] = polar_reynolds
         columns[MULTIPLE_ROOTS.key] = solution.multiple_roots

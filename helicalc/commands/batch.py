@@ -132,7 +132,7 @@ def _show(run) -> None:
     """A rotor's Python warnings and messages on stderr, then its input error."""
     import warnings
 
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     for text, category, filename, lineno in run.python_warnings:
         warnings.showwarning(f"{run.source}: {text}", category, filename, lineno)
@@ -145,7 +145,7 @@ def _show(run) -> None:
 
 def verdict_exit(verdict) -> int:
     """The exit code of one rotor of a batch."""
-    from helicalc import reports
+    from helicalc.output import reports
 
     code = {reports.BAD_INPUT: EXIT_BAD_INPUT, reports.NOT_CONVERGED: EXIT_NOT_CONVERGED,
             reports.NO_SOLUTION: EXIT_NO_SOLUTION}.get(verdict.outcome, 0)
@@ -163,8 +163,12 @@ def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out:
     keys --require may name (gate_keys)."""
     from concurrent.futures.process import BrokenProcessPool
 
-    from helicalc import render, reports
     from helicalc.batch import run_batch
+    from helicalc.output import reports
+    from helicalc.output.columns import Column
+    from helicalc.output.emit import emit
+    from helicalc.output.files import write_output
+    from helicalc.output.table import print_row_table
 
     gates = parse_gates(batch.require, allowed_keys)
     check_option(batch.jobs, "--jobs", ge=1)
@@ -194,17 +198,17 @@ def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out:
     for run in runs:
         keys += [k for k in run.keys if k not in keys]
     documents = [{SOURCE_KEY: run.source, **run.document} for run in runs if run.document is not None]
-    if render.emit(documents if documents else records, records, keys, json_out, csv_out):
+    if emit(documents if documents else records, records, keys, json_out, csv_out):
         title = f"{command}: {len(sources)} rotor(s), {len(runs) - sum(r.error is not None for r in runs)} computed"
         if not summarised_instead_of_table(title, len(records), csv_out):
-            render.print_row_table(title, records, [render.Column(SOURCE_KEY, SOURCE_KEY, "", "")]
-                                   + list(table_columns), sys.stdout, group=SOURCE_KEY)
+            print_row_table(title, records, [Column(SOURCE_KEY, SOURCE_KEY, "", "")]
+                            + list(table_columns), sys.stdout, group=SOURCE_KEY)
 
     _summarise(verdicts, gates, batch.fail_on_warning)
     if junit is not None:
-        render.write_output(reports.junit_xml(command, verdicts), junit)
+        write_output(reports.junit_xml(command, verdicts), junit)
     if markdown is not None:
-        render.write_output(reports.markdown(command, verdicts), markdown)
+        write_output(reports.markdown(command, verdicts), markdown)
     code = worst_exit(verdict_exit(v) for v in verdicts)
     if code:
         raise typer.Exit(code)
@@ -213,8 +217,8 @@ def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out:
 def _summarise(verdicts, gates, design_table: bool) -> None:
     """After the data: the rotors that did not converge or have no solution, and every record
     that fails a gate (source, point, key, value, limit), on stderr."""
-    from helicalc import reports
-    from helicalc.render import message
+    from helicalc.output import reports
+    from helicalc.output.streams import message
 
     for v in verdicts:
         if v.outcome == reports.NOT_CONVERGED:

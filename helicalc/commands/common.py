@@ -46,7 +46,7 @@ FORWARD_PROGRESS_MIN_POINTS = 50  # forward-flight points cost about a hundred a
 
 def error(text: str) -> None:
     """An error for people, one line on stderr (control characters escaped; see render.message)."""
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     message(f"error: {text}")
 
@@ -58,7 +58,7 @@ def handles_input_errors(fn):
     def wrapper(*args, **kwargs):
         from helicalc.airfoil.readers import PolarFileError
         from helicalc.config import ConfigError
-        from helicalc.render import OutputError
+        from helicalc.output.files import OutputError
 
         if kwargs.get("json_out") and kwargs.get("csv_out") == "-":
             raise typer.BadParameter("--json and --csv - both write to stdout: choose one", param_hint="--csv")
@@ -247,14 +247,14 @@ def check_grid_size(axes: dict, what: str = "sweep") -> int:
 
 def warn(text: str) -> None:
     """A warning for people, on stderr (render.message)."""
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     message(f"warning: {text}")
 
 
 def header(case) -> str:
     """The rotor on one line, its name and airfoil as echoed safely (render.printable)."""
-    from helicalc.render import printable
+    from helicalc.output.streams import printable
 
     r = case.rotor
     return f"{printable(r.name)} ({r.blades} blades, R = {r.radius:g} m, airfoil {printable(case.airfoil_label)})"
@@ -296,7 +296,7 @@ def report_unconverged(rows=None, bad: int | None = None, total: int | None = No
         bad, total = sum(1 for r in rows if not r["converged"]), len(rows)
     if not bad:
         return 0
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     message(f"warning: {bad} of {total} operating point(s) did not converge; "
             "their values are left blank (null in JSON)")
@@ -325,7 +325,7 @@ def summarised_instead_of_table(title: str, records: int, csv_out: str | None) -
     and where the data went on stdout instead of the table; True when it was printed."""
     if csv_out in (None, "-") or records <= screenful():
         return False
-    from helicalc.render import message_out
+    from helicalc.output.streams import message_out
 
     message_out(f"{title}\n{records} records; written to {csv_out}")
     return True

@@ -79,7 +79,7 @@ CURVE_TABLE_KEYS = ("speed_m_s", "collective_deg", "cyclic_lon_deg", "shaft_angl
 
 
 def _columns(keys):
-    from helicalc.render import Column
+    from helicalc.output.columns import Column
     from helicalc.results import output_columns
     from helicalc.theory.forward import ForwardSolution
 
@@ -113,11 +113,12 @@ def _batch(name, rotors, work, batch, json_out, csv_out, table_keys) -> None:
 def _emit(rows, keys, columns, title, json_out, csv_out) -> None:
     """JSON, CSV or the table, as every command; with --csv FILE and more rows than fit on a
     screen, a short summary on stdout instead of the table (as a long sweep)."""
-    from helicalc import render
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_row_table
 
-    if render.emit(rows, rows, keys, json_out, csv_out) and not summarised_instead_of_table(title, len(rows),
-                                                                                          csv_out):
-        render.print_row_table(title, rows, columns, sys.stdout)
+    if emit(rows, rows, keys, json_out, csv_out) and not summarised_instead_of_table(title, len(rows),
+                                                                                   csv_out):
+        print_row_table(title, rows, columns, sys.stdout)
 
 
 def _grid_size(grid: dict) -> int:
@@ -232,8 +233,8 @@ def power_curve(
     [engine] the tail rotor's power, the losses and the power available are added.
     JSON: {"points": [...], "summary": {...}}.
     """
-    from helicalc import render
     from helicalc.api.forward import power_curve as solve_curve
+    from helicalc.output.files import write_output
 
     speeds = parse_range(speed, "--speed")
     batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
@@ -249,7 +250,7 @@ def power_curve(
     with Progress(len(speeds), FORWARD_PROGRESS_MIN_POINTS) as progress:
         result, summary = solve_curve(study, speeds, weight_kg, altitude, vz, progress=progress)
     if json_out:
-        render.write_output(json.dumps({"points": result.rows, "summary": summary}, indent=2) + "\n", "-")
+        write_output(json.dumps({"points": result.rows, "summary": summary}, indent=2) + "\n", "-")
     else:
         _emit(result.rows, result.keys, _columns(CURVE_TABLE_KEYS), _title(study, "power curve (trimmed)"),
               False, csv_out)
@@ -292,9 +293,11 @@ def disc(
     tip at 270-300 deg azimuth and spreads with speed. One row per element; a table
     on a terminal summarises each speed instead.
     """
-    from helicalc import render
     from helicalc.api.forward import DISC_COLUMNS
     from helicalc.api.forward import disc as disc_map
+    from helicalc.output.columns import Column
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_row_table
 
     if trim not in ("none", "wind-tunnel", "helicopter"):
         raise typer.BadParameter(f"must be one of none, wind-tunnel, helicopter (got {trim!r})", param_hint="--trim")
@@ -316,22 +319,22 @@ def disc(
 
         plot_disc(solution, plot)
     if json_out or csv_out is not None:
-        render.emit(rows, rows, keys, json_out, csv_out)
+        emit(rows, rows, keys, json_out, csv_out)
     if not json_out and csv_out != "-":
-        columns = [render.Column("speed_m_s", "speed", "m/s", ".4g"),
-                   render.Column("advance_ratio", "mu", "-", ".4f"),
-                   render.Column("stalled_share", "stalled share of disc", "-", ".3f"),
-                   render.Column("reversed_share", "reversed-flow share", "-", ".3f"),
-                   render.Column("max_retreating_incidence_deg", "max retreating alpha", "deg", ".4g"),
-                   render.Column("advancing_tip_mach", "advancing tip Mach", "-", ".4f"),
-                   render.Column("converged", "converged", "", "")]
+        columns = [Column("speed_m_s", "speed", "m/s", ".4g"),
+                   Column("advance_ratio", "mu", "-", ".4f"),
+                   Column("stalled_share", "stalled share of disc", "-", ".3f"),
+                   Column("reversed_share", "reversed-flow share", "-", ".3f"),
+                   Column("max_retreating_incidence_deg", "max retreating alpha", "deg", ".4g"),
+                   Column("advancing_tip_mach", "advancing tip Mach", "-", ".4f"),
+                   Column("converged", "converged", "", "")]
         shown = []
         for point in points:
             mine = [r for r in rows if r["speed_m_s"] == point["speed_m_s"]]
             n = max(len(mine), 1)
             shown.append(dict(point, stalled_share=sum(r["stalled"] for r in mine) / n if mine else None,
                               reversed_share=sum(r["reversed_flow"] for r in mine) / n if mine else None))
-        render.print_row_table(_title(study, "disc map"), shown, columns, sys.stdout)
+        print_row_table(_title(study, "disc map"), shown, columns, sys.stdout)
     bad = sum(not p["converged"] for p in points)
     if bad:
         from helicalc.commands.common import EXIT_NO_SOLUTION, EXIT_NOT_CONVERGED

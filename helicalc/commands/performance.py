@@ -66,7 +66,7 @@ DownloadOpt = typer.Option(
 # ----------------------------------------------------------------------------- helpers
 
 def _message(text: str) -> None:
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     message(text)
 
@@ -85,17 +85,18 @@ def _rpm(omega):
 def _write(rows, keys, columns, title, json_out, csv_out, single_ok=None):
     """JSON (a list of rows) or CSV as asked; the table unless stdout carries data.
     single_ok: for one point, print the quantity table only when True."""
-    from helicalc import render
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_quantity_table, print_row_table
 
     # the empirical flag only matters when some point used the vortex-ring curve
     columns = [c for c in columns if c.key != "empirical" or any(r.get("empirical") for r in rows)]
-    if not render.emit(rows, rows, keys, json_out, csv_out):
+    if not emit(rows, rows, keys, json_out, csv_out):
         return
     if len(rows) == 1 and single_ok is not None:
         if single_ok:
-            render.print_quantity_table(title, rows[0], columns, sys.stdout)
+            print_quantity_table(title, rows[0], columns, sys.stdout)
         return
-    render.print_row_table(title, rows, columns, sys.stdout)
+    print_row_table(title, rows, columns, sys.stdout)
 
 
 def _finish(result, what: str) -> None:
@@ -117,10 +118,10 @@ def _finish(result, what: str) -> None:
 def _batch(name: str, rotors, work, batch, json_out, csv_out, table_keys) -> None:
     """A performance command's batch: its table columns and gate keys from the performance
     columns (render.PERFORMANCE_COLUMNS)."""
-    from helicalc import render
+    from helicalc.output.columns import PERFORMANCE_COLUMNS, performance_columns
 
-    run_batch_command(name, rotors, work, batch, json_out, csv_out, render.performance_columns(table_keys),
-                      gate_keys(render.PERFORMANCE_COLUMNS.values()))
+    run_batch_command(name, rotors, work, batch, json_out, csv_out, performance_columns(table_keys),
+                      gate_keys(PERFORMANCE_COLUMNS.values()))
 
 
 # ----------------------------------------------------------------------------- trim
@@ -160,8 +161,8 @@ def trim(
     Exit code 4 when no collective up to stall lifts the weight (or the tail
     rotor cannot balance the torque); the point's status says which.
     """
-    from helicalc import render
     from helicalc.api import performance, runs
+    from helicalc.output.columns import performance_columns
 
     axes = _ranges(weight_kg=weight_kg, altitude_m=altitude, climb_rate_m_s=vz)
     swept = [k for k in ("weight_kg", "altitude_m", "climb_rate_m_s") if axes[k] is not None and len(axes[k]) > 1]
@@ -177,13 +178,13 @@ def trim(
     result = performance.trim(study, axes["weight_kg"], axes["altitude_m"], axes["climb_rate_m_s"], download)
     rows, keys = result.rows, result.keys
     if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged",)]
+        columns = [c for c in performance_columns(keys) if c.key not in ("converged",)]
         r = rows[0]
         title = (f"trim: {header(study)}\nweight {r['weight_kg']:g} kg (download {r['download_fraction']:g}), "
                  f"altitude {r['altitude_m']:g} m, climb rate {r['climb_rate_m_s']:g} m/s, {r['rpm']:.6g} rpm")
     else:
         table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + [k for k in TRIM_TABLE_KEYS if k in keys]
-        columns = render.performance_columns(table)
+        columns = performance_columns(table)
         title = f"trim: {header(study)}"
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["status"] == "trimmed" if len(rows) == 1 else None)
@@ -224,8 +225,8 @@ def ceiling(
     Exit code 4 when there is no ceiling in 0 to 20000 m (no hover at sea
     level, or power to spare at 20000 m).
     """
-    from helicalc import render
     from helicalc.api import performance, runs
+    from helicalc.output.columns import performance_columns
 
     weights = _ranges(weight_kg=weight_kg)["weight_kg"]
     batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
@@ -242,9 +243,9 @@ def ceiling(
              f"climb rate {f.climb_rate:g} m/s, {_rpm(f.omega):.6g} rpm, ISA{f.isa_offset:+g} K, "
              f"engine {engine.name} ({engine.sea_level_power / 1000:g} kW at sea level)")
     if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged", "climb_rate_m_s")]
+        columns = [c for c in performance_columns(keys) if c.key not in ("converged", "climb_rate_m_s")]
     else:
-        columns = render.performance_columns(k for k in CEILING_TABLE_KEYS if k != "tail_rotor_power_w" or k in keys)
+        columns = performance_columns(k for k in CEILING_TABLE_KEYS if k != "tail_rotor_power_w" or k in keys)
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["ceiling_m"] is not None if len(rows) == 1 else None)
     _finish(result, "no ceiling in 0 to 20000 m")
@@ -281,8 +282,8 @@ def autorotation(
     power is zero, and the thrust there (the weight it carries). Exit code 4
     when the power stays positive down to V_z = -0.35 Omega R.
     """
-    from helicalc import render
     from helicalc.api import performance, runs
+    from helicalc.output.columns import performance_columns
 
     axes = _ranges(collective_deg=collective, altitude_m=altitude)
     several_altitudes = axes["altitude_m"] is not None and len(axes["altitude_m"]) > 1
@@ -302,9 +303,9 @@ def autorotation(
     title = (f"vertical autorotation: {header(study)}\n{_rpm(study.flight.omega):.6g} rpm, "
              f"ISA{study.flight.isa_offset:+g} K")
     if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged",)]
+        columns = [c for c in performance_columns(keys) if c.key not in ("converged",)]
     else:
-        columns = render.performance_columns(table)
+        columns = performance_columns(table)
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["climb_rate_m_s"] is not None if len(rows) == 1 else None)
     for note in result.notes:
@@ -348,8 +349,10 @@ def check(
     outside; 3 if the hover did not converge, 4 if no collective up to stall
     lifts --weight-kg. Several rotors: a batch.
     """
-    from helicalc import render
     from helicalc.api import performance, runs
+    from helicalc.output.columns import DESIGN_CHECK_COLUMNS, Column
+    from helicalc.output.emit import emit
+    from helicalc.output.table import print_row_table
 
     if fail_on not in (None, "warning"):
         raise typer.BadParameter(f"must be warning (got {fail_on!r})", param_hint="--fail-on")
@@ -358,8 +361,8 @@ def check(
         work = partial(runs.check, weight_kg=weight_kg, flight=flight,
                        overrides=overrides(None if weight_kg is not None else collective, 0.0, rpm, altitude,
                                            isa_offset, stations, tip_loss, swirl))
-        columns = [render.Column("reference", "reference", "", "") if c.key == "source" else c
-                   for c in render.DESIGN_CHECK_COLUMNS]
+        columns = [Column("reference", "reference", "", "") if c.key == "source" else c
+                   for c in DESIGN_CHECK_COLUMNS]
         run_batch_command("check", rotors, work, batch, json_out, csv_out, columns, [])
         return
     study = load(single(rotors), flight, None if weight_kg is not None else collective, 0.0, rpm, altitude, isa_offset,
@@ -373,9 +376,9 @@ def check(
         raise typer.Exit(EXIT_NOT_CONVERGED if result.status == "not converged" else EXIT_NO_SOLUTION)
     rows, keys = result.rows, performance.CHECK_KEYS
     f = study.flight
-    if render.emit(runs.check_document(study, result), rows, keys, json_out, csv_out):
+    if emit(runs.check_document(study, result), rows, keys, json_out, csv_out):
         title = (f"design check: {header(study)}\n{result.condition}, altitude {f.altitude:g} m, "
                  f"{_rpm(f.omega):.6g} rpm; {result.outside} of {len(rows)} outside the typical ranges")
-        render.print_row_table(title, rows, render.DESIGN_CHECK_COLUMNS, sys.stdout)
+        print_row_table(title, rows, DESIGN_CHECK_COLUMNS, sys.stdout)
     for line in result.warnings:
         _message(f"warning: {line}")

@@ -54,26 +54,6 @@ SOURCE_WIDTH = 70  # characters of the source shown in the list table (all of it
 CONVERT_FORMATS = {".c81": "c81", ".csv": "csv"}
 
 
-def _columns():
-    from helicalc.render import Column
-
-    show = (
-        Column("alpha_deg", "alpha", "deg", ".4g"),
-        Column("cl", "C_L", "-", ".4f"),
-        Column("cd", "C_D", "-", ".5f"),
-        Column("cl_over_cd", "C_L/C_D", "-", ".4g"),
-    )
-    listing = (
-        Column("name", "name", "", ""),
-        Column("title", "section", "", ""),
-        Column("reynolds_text", "Reynolds numbers", "", ""),
-        Column("mach_text", "Mach", "", ""),
-        Column("compressibility", "compressibility", "", ""),
-        Column("source_short", "source", "", ""),
-    )
-    return show, listing
-
-
 def _re_text(values) -> str:
     return ", ".join(f"{v:.3g}" for v in values) if values else "not given"
 
@@ -91,7 +71,7 @@ def _load_set(reference: str):
 def _table_at(polar_set, reynolds: float | None):
     """The TablePolar at reynolds, warnings printed for Re outside or ignored."""
     from helicalc.airfoil.reynolds import polar_for_reynolds, reynolds_warning
-    from helicalc.render import message
+    from helicalc.output.streams import message
 
     if reynolds is not None:
         warning = reynolds_warning(polar_set, reynolds)
@@ -104,8 +84,11 @@ def _table_at(polar_set, reynolds: float | None):
 @handles_input_errors
 def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
     """List the bundled polars: name, section, Reynolds numbers, Mach range, source."""
-    from helicalc import render
     from helicalc.airfoil.library import bundled_polars
+    from helicalc.output.columns import POLAR_LIST
+    from helicalc.output.emit import to_csv, to_json
+    from helicalc.output.files import write_output
+    from helicalc.output.table import print_row_table
 
     entries = bundled_polars()
     rows = []
@@ -115,15 +98,14 @@ def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
         rows.append(dict(entry, reynolds_text=_re_text(entry["reynolds"]),
                          mach_text=_mach_text(entry["mach_min"], entry["mach_max"]), source_short=short))
     if json_out:
-        render.write_output(render.to_json(entries), "-")
+        write_output(to_json(entries), "-")
     if csv_out is not None:
         keys = ["name", "title", "reynolds", "default_reynolds", "mach_min", "mach_max",
                 "compressibility", "file", "source"]
-        render.write_output(render.to_csv(entries, keys), csv_out)
+        write_output(to_csv(entries, keys), csv_out)
     if not json_out and csv_out != "-":
-        _, listing = _columns()
-        render.print_row_table("bundled polars (use the name as airfoil = \"...\" in a rotor file)",
-                               rows, listing, sys.stdout)
+        print_row_table("bundled polars (use the name as airfoil = \"...\" in a rotor file)",
+                        rows, POLAR_LIST, sys.stdout)
 
 
 @polar_app.command("show")
@@ -139,8 +121,12 @@ def show(
     """C_L, C_D and C_L/C_D against incidence at one Mach number."""
     import numpy as np
 
-    from helicalc import render
     from helicalc.airfoil.polar import mach_warning
+    from helicalc.output.columns import POLAR_TABLE
+    from helicalc.output.emit import to_csv, to_json
+    from helicalc.output.files import write_output
+    from helicalc.output.streams import message
+    from helicalc.output.table import print_row_table
 
     alphas = check_option(parse_range(alpha, "--alpha"), "--alpha", ge=-180, le=180)
     check_option(mach, "--mach", ge=0, lt=1)
@@ -151,15 +137,14 @@ def show(
         mach = table.reference_mach if table.mach.size == 1 else float(table.mach[0])
     warning = mach_warning(table, mach)
     if warning:
-        render.message(f"warning: {warning}")
+        message(f"warning: {warning}")
     a = np.radians(np.asarray(alphas, dtype=float))
     cl, cd = table.coefficients(a, np.full(a.shape, mach))
     rows = []
     for alpha_deg, cl_i, cd_i in zip(alphas, cl, cd):
         ratio = float(cl_i) / float(cd_i) if cd_i != 0 else None
         rows.append({"alpha_deg": alpha_deg, "cl": float(cl_i), "cd": float(cd_i), "cl_over_cd": ratio})
-    show_cols, _ = _columns()
-    keys = [c.key for c in show_cols]
+    keys = [c.key for c in POLAR_TABLE]
     if json_out:
         data = {
             "name": table.name, "source": table.source, "notes": list(table.notes),
@@ -168,9 +153,9 @@ def show(
             "compressibility": table.compressibility if table.mach.size == 1 else "none",
             "rows": rows,
         }
-        render.write_output(render.to_json(data), "-")
+        write_output(to_json(data), "-")
     if csv_out is not None:
-        render.write_output(render.to_csv(rows, keys), csv_out)
+        write_output(to_csv(rows, keys), csv_out)
     if not json_out and csv_out != "-":
         if table.mach.size == 1:
             comp = (f"tabulated at M = {table.reference_mach:g}, {table.compressibility} to M = {mach:g}"
@@ -181,7 +166,7 @@ def show(
         title = f"{table.name}: {re_text}; {comp}"
         if table.source:
             title += f"\nsource: {table.source}"
-        render.print_row_table(title, rows, show_cols, sys.stdout)
+        print_row_table(title, rows, POLAR_TABLE, sys.stdout)
 
 
 @polar_app.command("convert")
@@ -194,9 +179,10 @@ def convert(
     """Convert a polar to C81 or native CSV, chosen by OUT's suffix."""
     import numpy as np
 
-    from helicalc import render
     from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, c81_to_polar, format_c81
     from helicalc.airfoil.readers import format_csv_polar
+    from helicalc.output.files import write_output
+    from helicalc.output.streams import message
 
     kind = CONVERT_FORMATS.get(target.suffix.lower())
     if kind is None:
@@ -206,23 +192,23 @@ def convert(
     if kind == "csv":
         if reynolds is not None:
             polar_set = type(polar_set).of(_table_at(polar_set, reynolds))
-        render.write_output(format_csv_polar(polar_set), str(target))
+        write_output(format_csv_polar(polar_set), str(target))
         n = len(polar_set.polars)
-        render.message(f"wrote {target} (native CSV, {n} Reynolds number{'s' if n > 1 else ''})")
+        message(f"wrote {target} (native CSV, {n} Reynolds number{'s' if n > 1 else ''})")
         return
     table = _table_at(polar_set, reynolds)
     if len(polar_set.polars) > 1 and reynolds is None:
-        render.message(f"note: C81 has no Reynolds dimension: writing the table at Re = {table.reynolds:.4g} "
-                       f"(of {_re_text(polar_set.reynolds_numbers)}; choose with --reynolds)")
+        message(f"note: C81 has no Reynolds dimension: writing the table at Re = {table.reynolds:.4g} "
+                f"(of {_re_text(polar_set.reynolds_numbers)}; choose with --reynolds)")
     try:
         c81 = c81_table_from(table, resample=True)
         text = format_c81(c81)
     except ValueError as exc:
         error(f"{target}: cannot write C81: {exc}")
         raise typer.Exit(1) from None
-    render.write_output(text, str(target))
+    write_output(text, str(target))
     counts = c81.counts()
-    render.message(f"wrote {target} (C81: {counts[0]} Mach number(s), {counts[1]} incidences)")
+    message(f"wrote {target} (C81: {counts[0]} Mach number(s), {counts[1]} incidences)")
     if table.alpha.size > counts[1] or table.alpha.size > counts[3]:
         back = c81_to_polar(c81)
         worst = [0.0, 0.0]
@@ -231,6 +217,6 @@ def convert(
             for k, (orig, new) in enumerate(zip(table.coefficients(table.alpha, m_arr),
                                                 back.coefficients(table.alpha, m_arr))):
                 worst[k] = max(worst[k], float(np.max(np.abs(orig - new))))
-        render.message(f"note: C81 allows {MAX_COUNT} incidences; the table's {table.alpha.size} were "
-                       f"subsampled (largest change at the table's incidences: C_L {worst[0]:.2g}, "
-                       f"C_D {worst[1]:.2g})")
+        message(f"note: C81 allows {MAX_COUNT} incidences; the table's {table.alpha.size} were "
+                f"subsampled (largest change at the table's incidences: C_L {worst[0]:.2g}, "
+                f"C_D {worst[1]:.2g})")

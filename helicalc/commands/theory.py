@@ -55,9 +55,9 @@ PlotOpt = typer.Option(None, "--plot", metavar="FILE.png",
 
 def _emit(data_json, rows, keys, csv_out, json_out):
     """render.emit with this module's argument order; True when tables should be printed too."""
-    from helicalc import render
+    from helicalc.output.emit import emit
 
-    return render.emit(data_json, rows, keys, json_out, csv_out)
+    return emit(data_json, rows, keys, json_out, csv_out)
 
 
 # ----------------------------------------------------------------------------- momentum
@@ -80,8 +80,11 @@ def momentum_command(
     """Momentum theory of the notes' chapter 2: v_h, induced velocity and ideal power in climb and descent."""
     import numpy as np
 
-    from helicalc import render
     from helicalc.atmosphere import GRAVITY
+    from helicalc.output.columns import MOMENTUM_POINTS, MOMENTUM_SUMMARY
+    from helicalc.output.streams import printable
+    from helicalc.output.table import print_quantity_table, print_row_table
+    from helicalc.results import plain
     from helicalc.theory import descent, momentum
 
     if (weight_kg is None) == (thrust_n is None):
@@ -117,26 +120,26 @@ def momentum_command(
         if summary["figure_of_merit"] > 1:
             warn(f"figure of merit {summary['figure_of_merit']:.4g} > 1: the power given, {power_w:.5g} W, "
                  f"is below the ideal hover power T v_h = {thrust * v_h:.5g} W, which no rotor can reach")
-    summary = {key: render._value(value) for key, value in summary.items()}
+    summary = {key: plain(value) for key, value in summary.items()}
     rows = []
     for k, v in enumerate(climb):
         rows.append({
             "climb_rate_m_s": float(v), "climb_ratio": float(v / v_h),
             "induced_velocity_m_s": float(v_i[k]), "induced_ratio": float(v_i[k] / v_h),
-            "axial_velocity_m_s": float(v + v_i[k]), "ideal_power_w": render._value(ideal[k]),
+            "axial_velocity_m_s": float(v + v_i[k]), "ideal_power_w": plain(ideal[k]),
             "branch": str(branch[k]), "momentum_valid": bool(branch[k] != momentum.EMPIRICAL_BRANCH),
             "flow_state": str(state[k]),
         })
-    keys = [c.key for c in render.MOMENTUM_POINTS]
+    keys = [c.key for c in MOMENTUM_POINTS]
     data = {"rotor": case.rotor.name, "summary": summary, "points": rows}
     if _emit(data, rows, keys, csv_out, json_out):
-        title = (f"momentum theory (notes ch. 2): {render.printable(case.rotor.name)}, R = {case.rotor.radius:g} m, "
+        title = (f"momentum theory (notes ch. 2): {printable(case.rotor.name)}, R = {case.rotor.radius:g} m, "
                  f"altitude {case.flight.altitude:g} m")
-        columns = [c for c in render.MOMENTUM_SUMMARY if c.key in summary]
-        render.print_quantity_table(title, summary, columns, sys.stdout)
-        render.print_row_table(
+        columns = [c for c in MOMENTUM_SUMMARY if c.key in summary]
+        print_quantity_table(title, summary, columns, sys.stdout)
+        print_row_table(
             "axial flight (\"empirical\": -2 < V_z/v_h < 0, no momentum solution; "
-            "empirical curve, docs/descent.md)", rows, render.MOMENTUM_POINTS, sys.stdout)
+            "empirical curve, docs/descent.md)", rows, MOMENTUM_POINTS, sys.stdout)
 
 
 # ----------------------------------------------------------------------------- bet
@@ -173,8 +176,11 @@ def bet_command(
     uniform inflow, small angles, no drag, no tip loss and a blade from the hub; the BEMT
     column is the real rotor (its own twist, polar, tip loss, swirl, root cutout).
     """
-    from helicalc import render
     from helicalc.atmosphere import GRAVITY
+    from helicalc.output.columns import BET
+    from helicalc.output.streams import message
+    from helicalc.output.table import print_row_table
+    from helicalc.results import plain
     from helicalc.theory import blade_element as bet
 
     if tip_pitch_deg is not None and weight_kg is not None:
@@ -214,14 +220,14 @@ def bet_command(
         sol = trim.solution
         theta_75 = float(trim.collective[0])
         if trim.status[0] != TRIMMED:
-            render.message(f"warning: the combined theory cannot lift {weight_kg:g} kg here ({trim.status[0]}); "
-                           "its column is left blank")
+            message(f"warning: the combined theory cannot lift {weight_kg:g} kg here ({trim.status[0]}); "
+                    "its column is left blank")
             code = EXIT_NOT_CONVERGED
         mode = "tip pitch for a weight"
     ok = bool(sol.converged[0])
     if not ok and code == 0:
         code = EXIT_NOT_CONVERGED
-        render.message("warning: the combined theory did not converge; its column is left blank")
+        message("warning: the combined theory did not converge; its column is left blank")
     perf = sol.performance
     bemt = {
         "ct": perf.ct[0], "thrust": perf.thrust[0], "mass": perf.thrust[0] / GRAVITY,
@@ -244,8 +250,8 @@ def bet_command(
     ]
     rows = []
     for key, label, unit in labels:
-        s_val = render._value(simple[key])
-        b_val = render._value(bemt[key]) if ok else None
+        s_val = plain(simple[key])
+        b_val = plain(bemt[key]) if ok else None
         diff = None
         if s_val is not None and b_val is not None and s_val != 0:
             diff = 100.0 * (b_val / s_val - 1.0)
@@ -256,11 +262,11 @@ def bet_command(
 
     how = {k: (v[0] if isinstance(v, list) else v) for k, v in described(case, rho, omega, 0.0, sound).items()}
     data = {"rotor": r.name, "inputs": inputs, "bemt_computed_with": how, "rows": rows}
-    if _emit(data, rows, [c.key for c in render.BET], csv_out, json_out):
+    if _emit(data, rows, [c.key for c in BET], csv_out, json_out):
         title = (f"simple blade element theory vs combined theory, hover, {mode}: {header(case)}\n"
                  f"{flight_summary(case, 0.0)}\nsigma = {sigma:.4g}, lift slope a = {a:.4g} /rad "
                  f"(simple theory: ideal twist, uniform inflow, no drag, no tip loss, blade from the hub)")
-        render.print_row_table(title, rows, render.BET, sys.stdout)
+        print_row_table(title, rows, BET, sys.stdout)
     if code:
         raise typer.Exit(code)
 
@@ -295,7 +301,7 @@ def castles_gray_rows():
     and momentum theory's normal-working-state relation (their eq. 15), as rows."""
     import numpy as np
 
-    from helicalc import render
+    from helicalc.results import plain
     from helicalc.theory import descent, momentum
     from helicalc.validation.loader import castles_gray_run4
 
@@ -311,10 +317,10 @@ def castles_gray_rows():
     for k in range(lam2.size):
         rows.append({
             "descent_ratio": float(lam2[k]),
-            "measured_thrust": render._value(data["induced_ratio_thrust"][k]),
-            "measured_torque": render._value(data["induced_ratio_torque"][k]),
-            "curve": float(curve[k]), "published_fit": render._value(fit[k]), "momentum": float(mom[k]),
-            "difference": render._value(data["induced_ratio_thrust"][k] - curve[k]),
+            "measured_thrust": plain(data["induced_ratio_thrust"][k]),
+            "measured_torque": plain(data["induced_ratio_torque"][k]),
+            "curve": float(curve[k]), "published_fit": plain(fit[k]), "momentum": float(mom[k]),
+            "difference": plain(data["induced_ratio_thrust"][k] - curve[k]),
             "flow_state": str(descent.state_of_ratio(x[k])),
         })
     return rows
@@ -337,8 +343,11 @@ def states_command(
     csv_out: str | None = CsvOpt,
 ):
     """Flow states of axial flight, the notes' Fig. 9: V_i / v_h against V_z / v_h, with the measurements."""
-    from helicalc import render
     from helicalc.atmosphere import GRAVITY
+    from helicalc.output.columns import CASTLES_GRAY, STATES
+    from helicalc.output.streams import message, printable
+    from helicalc.output.table import print_row_table
+    from helicalc.results import plain
     from helicalc.theory import momentum
 
     check_limits(weight_kg=weight_kg)
@@ -347,7 +356,7 @@ def states_command(
         try:
             import matplotlib  # noqa: F401
         except ImportError:
-            render.message(f"error: {PLOT_INSTALL_HINT}")
+            message(f"error: {PLOT_INSTALL_HINT}")
             raise typer.Exit(EXIT_NO_EXTRA) from None
     case = load(rotor, flight, collective, 0.0, rpm, altitude, isa_offset)
     density = float(case.air(case.flight.altitude).density)
@@ -359,23 +368,23 @@ def states_command(
     rows = _states_rows(values, v_h)
     compare = castles_gray_rows()
     if measured:
-        out_rows, columns = compare, render.CASTLES_GRAY
+        out_rows, columns = compare, CASTLES_GRAY
         data = {"source": "Castles & Gray, NACA TN-2474 (1951), Table I, run 4", "points": compare}
     else:
-        out_rows, columns = rows, render.STATES
-        data = {"rotor": case.rotor.name, "thrust_n": render._value(thrust),
-                "hover_induced_velocity_m_s": render._value(v_h), "points": rows}
+        out_rows, columns = rows, STATES
+        data = {"rotor": case.rotor.name, "thrust_n": plain(thrust),
+                "hover_induced_velocity_m_s": plain(v_h), "points": rows}
     if _emit(data, out_rows, [c.key for c in columns], csv_out, json_out):
         if measured:
             title = ("Castles & Gray (NACA TN-2474, 1951) run 4, C_T = 0.004: measured V_i/v_h against "
                      "helicalc's empirical curve (kappa = 1), the published fit (kappa = 1.15) and momentum theory")
         else:
-            title = (f"flow states of axial flight (notes Fig. 9): {render.printable(case.rotor.name)}, thrust {thrust:.5g} N, "
+            title = (f"flow states of axial flight (notes Fig. 9): {printable(case.rotor.name)}, thrust {thrust:.5g} N, "
                      f"v_h = {v_h:.4g} m/s")
-        render.print_row_table(title, out_rows, columns, sys.stdout)
+        print_row_table(title, out_rows, columns, sys.stdout)
     if plot is not None:
         from helicalc import plotting
 
         written = plotting.flow_states_figure(rows, compare, plot,
                                               title=f"{case.rotor.name}: flow states of axial flight")
-        render.message(f"plot written to {written}")
+        message(f"plot written to {written}")

@@ -54,8 +54,12 @@ def validate(
     list_cases: bool = ListOpt,
 ):
     """Compare helicalc with published rotor measurements (bundled cases)."""
-    from helicalc import render
     from helicalc.config import ConfigError
+    from helicalc.output.columns import VALIDATION
+    from helicalc.output.emit import to_csv, to_json
+    from helicalc.output.files import OutputError, write_output
+    from helicalc.output.streams import message
+    from helicalc.output.table import print_row_table
     from helicalc.validation import case_names, load_case_spec, report, run_case
 
     names = case_names()
@@ -72,7 +76,7 @@ def validate(
         from helicalc.validation.plot import have_matplotlib
 
         if not have_matplotlib():
-            render.message(f"error: {PLOT_INSTALL_HINT}")
+            message(f"error: {PLOT_INSTALL_HINT}")
             raise typer.Exit(EXIT_NO_EXTRA)
     if fast:
         selected = [n for n in selected if load_case_spec(n).fast]
@@ -85,37 +89,37 @@ def validate(
         try:
             paths = plot_cases(results, plot)
         except OSError as exc:
-            raise render.OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
+            raise OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
         images = {name: path for name, path in paths.items()}
     rows = [row for r in results for row in report.point_rows(r)]
     if json_out:
-        render.write_output(render.to_json([report.case_json(r) for r in results]), "-")
+        write_output(to_json([report.case_json(r) for r in results]), "-")
     if csv_out is not None:
-        render.write_output(render.to_csv(rows, list(report.CSV_KEYS)), csv_out)
+        write_output(to_csv(rows, list(report.CSV_KEYS)), csv_out)
     if markdown is not None:
         _write_markdown(results, images, markdown)
     if not json_out and csv_out != "-" and markdown != "-":
         for r in results:
             a, f, s = r.counts
             verdict = "inside tolerance" if r.passed else f"{f} point(s) OUTSIDE tolerance"
-            render.print_row_table(
+            print_row_table(
                 f"{r.spec.name}: {r.spec.title}\n{r.spec.citation}\n"
                 f"{a} points assessed, {verdict}; {s} not assessed (tolerance not claimed)",
-                report.point_rows(r), render.VALIDATION, sys.stdout,
+                report.point_rows(r), VALIDATION, sys.stdout,
             )
     failed = [r.spec.name for r in results if not r.passed]
     if failed:
-        render.message(f"outside tolerance: {', '.join(failed)}")
+        message(f"outside tolerance: {', '.join(failed)}")
         raise typer.Exit(EXIT_OUTSIDE_TOLERANCE)
 
 
 def _write_markdown(results, images: dict, target: str) -> None:
-    from helicalc import render
     from helicalc.config import ConfigError
+    from helicalc.output.files import write_output
     from helicalc.validation import report
 
     if target == "-":
-        render.write_output(report.document_markdown(results), "-")
+        write_output(report.document_markdown(results), "-")
         return
     path = Path(target)
     relative = {}
@@ -132,4 +136,4 @@ def _write_markdown(results, images: dict, target: str) -> None:
             raise ConfigError(path, None, str(exc)) from None
     else:
         text = f"{report.MARK_BEGIN}\n\n{generated}\n{report.MARK_END}\n"
-    render.write_output(text, str(path))
+    write_output(text, str(path))

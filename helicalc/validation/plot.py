@@ -54,7 +54,7 @@ def plot_case(result: CaseResult, path: Path) -> Path:
         ax.set_visible(False)
     fig.suptitle(result.spec.title, fontsize=10)
     fig.tight_layout()
-    from helicalc.render import save_figure
+    from helicalc.output.files import save_figure
 
     try:
         return save_figure(fig, path, dpi=DPI)

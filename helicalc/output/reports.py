@@ -8,7 +8,7 @@
   says what failed and by how much.
 - markdown(): a short summary table for a pull-request comment.
 
-The texts are returned whole; the command line writes them atomically (render.write_output).
+The texts are returned whole; the command line writes them atomically (output.files.write_output).
 """
 
 from __future__ import annotations

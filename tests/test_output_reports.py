@@ -1,14 +1,14 @@
-"""helicalc.reports: verdicts of a batch's rotors, JUnit XML and the Markdown summary; and
+"""helicalc.output.reports: verdicts of a batch's rotors, JUnit XML and the Markdown summary; and
 `--junit` / `--markdown` written by the console script."""
 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from helicalc import reports
 from helicalc.batch import RotorRun
 from helicalc.config import ConfigError
 from helicalc.gates import parse_gate
+from helicalc.output import reports
 
 KEYS = ["figure_of_merit", "thrust_n"]
 GATES = [parse_gate("figure_of_merit >= 0.7", KEYS), parse_gate("thrust_n > 1000", KEYS)]

@@ -1,0 +1,230 @@
+"""Every column helicalc writes, in one place: its key, label, unit and format.
+
+A Column (helicalc.results) is how one quantity is written: its key names it in
+JSON, CSV and the API (unit in the key), label and unit head its table column,
+fmt formats its table cell. The columns of a result dataclass come from its
+fields' own ``output(...)`` declarations (RotorPerformance, SpanwiseDistribution,
+the solver options, ForwardSolution); each result that is not a dataclass (the
+operating point of a row, the performance, theory, validation and polar
+records) has one catalogue here. Commands and the API take their columns from
+these, never write one themselves.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from helicalc.results import Column, RotorPerformance, SpanwiseDistribution, output_columns
+
+# ----------------------------------------------------------------------------- hover and sweep (helicalc.api.result)
+
+CONDITION_COLUMNS = {c.key: c for c in (
+    Column("collective_deg", "collective", "deg", ".4g"),
+    Column("climb_rate_m_s", "climb rate", "m/s", ".4g"),
+    Column("rpm", "rotor speed", "rpm", ".5g"),
+    Column("altitude_m", "altitude", "m", ".5g"),
+    Column("density_kg_m3", "density", "kg/m^3", ".5g"),
+)}
+"""The operating point of a row, in the output's units (the grid keys and the density)."""
+
+STATUS = (
+    Column("converged", "converged", "", ""),
+    Column("flow_state", "flow state", "", ""),
+    Column("empirical", "empirical", "", ""),
+)
+"""Per point: converged; flow state (helicalc.theory.descent); empirical: some blade station
+used the empirical vortex-ring curve (RotorSolution.empirical)."""
+
+FAILED_STATIONS = Column("failed_stations", "failed stations", "", "")
+
+MULTIPLE_ROOTS = Column("multiple_roots", "several roots", "", "")
+"""Per point: some blade station's residual has more than one root, so the root rule
+(docs/method.md, "Solver") chose among them (RotorSolution.multiple_roots). Written at the end
+of a record (added after the other keys)."""
+
+SECTION_COLUMNS = (
+    Column("rotor", "rotor", "", ""),
+    Column("airfoil", "airfoil", "", ""),
+    Column("compressibility", "compressibility", "", ""),
+    Column("section_reynolds", "Re at 0.75 R", "-", ".4g"),
+    Column("polar_reynolds", "polar read at Re (0.75 R)", "-", ".4g"),
+)
+"""How a row was computed, with the solver options (BemtOptions.describe): the rotor's name,
+the section polar's name, its compressibility treatment, the section Reynolds number at
+0.75 R of the point and the Reynolds number of the table read there (null for an analytic
+section or a table of unknown Reynolds number)."""
+
+
+TOTALS = tuple(col for _, col in output_columns(RotorPerformance))
+"""The rotor totals, from RotorPerformance's own fields (key, label, unit)."""
+
+SPANWISE = tuple(col for _, col in output_columns(SpanwiseDistribution))
+"""The blade-station columns, from SpanwiseDistribution's own fields."""
+
+
+def model_columns(options) -> tuple[Column, ...]:
+    """How a row was computed: SECTION_COLUMNS and the solver options' own columns."""
+    return SECTION_COLUMNS + tuple(col for _, col in output_columns(type(options)))
+
+
+# ----------------------------------------------------------------------------- validation (helicalc validate)
+
+VALIDATION = (
+    Column("series", "series", "", ""),
+    Column("x", "point", "", ".4g"),
+    Column("measured", "measured", "", ".4g"),
+    Column("predicted", "helicalc", "", ".4g"),
+    Column("difference", "difference", "", ".3g"),
+    Column("relative_difference_pct", "difference", "%", "+.1f"),
+    Column("tolerance", "tolerance", "", ""),
+    Column("status", "status", "", ""),
+)
+
+
+# ----------------------------------------------------------------------------- performance commands
+# Columns of trim, ceiling, autorotation and check (helicalc/commands/performance.py).
+
+PERFORMANCE_COLUMNS = {c.key: c for c in (
+    Column("weight_kg", "weight", "kg", ".5g"),
+    Column("download_fraction", "download", "-", ".4g"),
+    Column("altitude_m", "altitude", "m", ".5g"),
+    Column("climb_rate_m_s", "climb rate", "m/s", ".4g"),
+    Column("rpm", "rotor speed", "rpm", ".5g"),
+    Column("density_kg_m3", "density", "kg/m^3", ".5g"),
+    Column("status", "status", "", ""),
+    Column("converged", "converged", "", ""),
+    Column("flow_state", "flow state", "", ""),
+    Column("empirical", "empirical (vortex-ring curve)", "", ""),
+    Column("required_thrust_n", "required thrust", "N", ".5g"),
+    Column("collective_deg", "collective", "deg", ".4f"),
+    Column("thrust_n", "thrust", "N", ".5g"),
+    Column("torque_nm", "torque", "N m", ".5g"),
+    Column("power_w", "main-rotor power", "W", ".5g"),
+    Column("figure_of_merit", "figure of merit", "-", ".4f"),
+    Column("ct_over_sigma", "C_T/sigma", "-", ".4g"),
+    Column("cp", "C_P", "-", ".4g"),
+    Column("tip_mach", "tip Mach", "-", ".4f"),
+    Column("max_thrust_n", "max thrust below stall", "N", ".5g"),
+    Column("max_thrust_collective_deg", "collective of max thrust", "deg", ".4g"),
+    Column("tail_rotor_status", "tail rotor", "", ""),
+    Column("tail_rotor_required_thrust_n", "tail-rotor thrust required", "N", ".5g"),
+    Column("tail_rotor_collective_deg", "tail-rotor collective", "deg", ".4f"),
+    Column("tail_rotor_thrust_n", "tail-rotor thrust", "N", ".5g"),
+    Column("tail_rotor_power_w", "tail-rotor power", "W", ".5g"),
+    Column("tail_rotor_rpm", "tail-rotor speed", "rpm", ".5g"),
+    Column("accessory_power_w", "accessories", "W", ".5g"),
+    Column("transmission_loss_w", "transmission loss", "W", ".5g"),
+    Column("power_required_w", "power required (engine)", "W", ".5g"),
+    Column("power_available_w", "power available", "W", ".5g"),
+    Column("power_margin_w", "power margin", "W", ".5g"),
+    Column("ceiling_m", "ceiling", "m", ".5g"),
+    Column("descent_rate_m_s", "descent rate", "m/s", ".5g"),
+    Column("vz_over_vh", "V_z / v_h", "-", ".4g"),
+    Column("supported_weight_kg", "weight carried (T/g)", "kg", ".5g"),
+    Column("hover_power_w", "power at V_z = 0", "W", ".5g"),
+)}
+
+def _with_model_columns(columns: dict) -> dict:
+    """columns and the keys that say how a row was computed (model_columns)."""
+    from helicalc.theory.bemt.options import BemtOptions
+
+    return {**columns, **{c.key: c for c in model_columns(BemtOptions())}}
+
+
+PERFORMANCE_COLUMNS = _with_model_columns(PERFORMANCE_COLUMNS)
+
+DESIGN_CHECK_COLUMNS = (
+    Column("label", "quantity", "", ""),
+    Column("value_text", "value", "", ""),
+    Column("unit", "unit", "", ""),
+    Column("typical", "typical", "", ""),
+    Column("status", "status", "", ""),
+    Column("source", "source", "", ""),
+)
+
+
+def performance_columns(keys: Iterable[str]) -> list[Column]:
+    """The PERFORMANCE_COLUMNS of keys, in that order."""
+    return [PERFORMANCE_COLUMNS[k] for k in keys]
+
+
+# ----------------------------------------------------------------------------- theory commands (momentum, bet, states)
+
+
+MOMENTUM_SUMMARY = (
+    Column("thrust_n", "thrust", "N", ".5g"),
+    Column("mass_kg", "mass (thrust / g)", "kg", ".5g"),
+    Column("density_kg_m3", "density", "kg/m^3", ".5g"),
+    Column("disc_area_m2", "disc area", "m^2", ".5g"),
+    Column("disc_loading_n_m2", "disc loading", "N/m^2", ".4g"),
+    Column("disc_loading_kg_m2", "disc loading", "kg/m^2", ".4g"),
+    Column("hover_induced_velocity_m_s", "v_h", "m/s", ".4g"),
+    Column("ideal_hover_power_w", "ideal hover power T v_h", "W", ".5g"),
+    Column("power_w", "power (given)", "W", ".5g"),
+    Column("figure_of_merit", "figure of merit T v_h / P", "-", ".4f"),
+    Column("power_loading_n_w", "power loading", "N/W", ".4g"),
+    Column("power_loading_kg_hp", "power loading", "kg/hp", ".4g"),
+)
+
+MOMENTUM_POINTS = (
+    Column("climb_rate_m_s", "V_z", "m/s", ".4g"),
+    Column("climb_ratio", "V_z/v_h", "-", ".4g"),
+    Column("induced_velocity_m_s", "V_i", "m/s", ".4g"),
+    Column("induced_ratio", "V_i/v_h", "-", ".4g"),
+    Column("axial_velocity_m_s", "V_z+V_i", "m/s", ".4g"),
+    Column("ideal_power_w", "ideal power T(V_z+V_i)", "W", ".5g"),
+    Column("branch", "relation", "", ""),
+    Column("momentum_valid", "momentum theory", "", ""),
+    Column("flow_state", "flow state", "", ""),
+)
+
+STATES = (
+    Column("climb_ratio", "V_z/v_h", "-", ".4g"),
+    Column("induced_ratio", "V_i/v_h", "-", ".4g"),
+    Column("axial_ratio", "(V_z+V_i)/v_h", "-", ".4g"),
+    Column("climb_rate_m_s", "V_z", "m/s", ".4g"),
+    Column("induced_velocity_m_s", "V_i", "m/s", ".4g"),
+    Column("branch", "relation", "", ""),
+    Column("momentum_valid", "momentum theory", "", ""),
+    Column("flow_state", "flow state", "", ""),
+)
+
+CASTLES_GRAY = (
+    Column("descent_ratio", "V/v_h (descent)", "-", ".3g"),
+    Column("measured_thrust", "V_i/v_h measured (T)", "-", ".3g"),
+    Column("measured_torque", "V_i/v_h measured (Q)", "-", ".3g"),
+    Column("curve", "helicalc curve", "-", ".3f"),
+    Column("published_fit", "fit, kappa 1.15", "-", ".3f"),
+    Column("momentum", "momentum theory", "-", ".3f"),
+    Column("difference", "measured (T) - curve", "-", "+.3f"),
+    Column("flow_state", "flow state", "", ""),
+)
+
+BET = (
+    Column("quantity", "quantity", "", ""),
+    Column("unit", "unit", "", ""),
+    Column("simple_bet", "simple BET (notes ch. 3)", "", ".5g"),
+    Column("bemt", "combined theory (BEMT)", "", ".5g"),
+    Column("difference_pct", "BEMT - simple", "%", "+.2f"),
+)
+
+
+# ----------------------------------------------------------------------------- polars (helicalc polar list, show)
+
+POLAR_TABLE = (
+    Column("alpha_deg", "alpha", "deg", ".4g"),
+    Column("cl", "C_L", "-", ".4f"),
+    Column("cd", "C_D", "-", ".5f"),
+    Column("cl_over_cd", "C_L/C_D", "-", ".4g"),
+)
+"""A polar's table at one Reynolds and Mach number (helicalc polar show)."""
+
+POLAR_LIST = (
+    Column("name", "name", "", ""),
+    Column("title", "section", "", ""),
+    Column("reynolds_text", "Reynolds numbers", "", ""),
+    Column("mach_text", "Mach", "", ""),
+    Column("compressibility", "compressibility", "", ""),
+    Column("source_short", "source", "", ""),
+)
+"""The bundled polars (helicalc polar list)."""

@@ -1,0 +1,276 @@
+"""Output files and the errors of writing output: a file written whole or not at all.
+
+A regular file is written through a temporary file in its folder and renamed
+over the target when it is finished (open_output, write_output, save_figure),
+so a reader never sees half a file; while the temporary file exists, SIGTERM
+removes it (the signal handling lives here, once). OutputError says which
+file could not be written and why, on one line; PipeClosed is the reader of a
+pipe going away.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+
+class OutputError(OSError):
+    """An output file that cannot be written: the path and the reason, on one line."""
+
+
+class PipeClosed(Exception):
+    """The reader of a pipe went away (``helicalc sweep ... | head -1``): the command ends
+    quietly (helicalc.cli.main, EXIT_BROKEN_PIPE). Not an OSError, so that no handler of
+    write errors mistakes it for one."""
+
+
+def write_failed(label: str, exc: OSError) -> Exception:
+    """The exception for a failed write to label: PipeClosed for a broken pipe, else OutputError."""
+    if isinstance(exc, BrokenPipeError):
+        return PipeClosed(label)
+    if isinstance(exc, OutputError):  # already says where (the checked stdout)
+        return exc
+    return OutputError(f"{label}: cannot write output: {exc.strerror or exc}")
+
+
+def _file_mode(path: Path) -> int:
+    """Mode for a new output file: the existing file's, else 0666 less the umask."""
+    try:
+        return path.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
+class _Stdout:
+    """stdout as an output target: write failures become OutputError."""
+
+    def write(self, text: str) -> None:
+        if sys.stdout is None:
+            raise OutputError("stdout: cannot write output: stdout is closed")
+        try:
+            sys.stdout.write(text)
+        except OSError as exc:
+            raise write_failed("stdout", exc) from None
+
+    def finish(self) -> None:
+        try:
+            if sys.stdout is not None:
+                sys.stdout.flush()
+        except OSError as exc:
+            raise write_failed("stdout", exc) from None
+
+    def abandon(self) -> None:
+        pass
+
+
+class _Direct:
+    """An existing device or pipe (/dev/stdout, a FIFO): opened and written directly."""
+
+    def __init__(self, path: Path, label: str):
+        self.label = label
+        try:
+            self.handle = open(path, "w", encoding="utf-8", newline="")
+        except OSError as exc:
+            raise OutputError(f"{label}: cannot write output: {exc.strerror or exc}") from None
+
+    def write(self, text: str) -> None:
+        try:
+            self.handle.write(text)
+        except OSError as exc:
+            raise write_failed(self.label, exc) from None
+
+    def finish(self) -> None:
+        try:
+            self.handle.close()
+        except OSError as exc:
+            raise write_failed(self.label, exc) from None
+
+    def abandon(self) -> None:
+        try:
+            self.handle.close()
+        except OSError:
+            pass
+
+
+class _Temporary:
+    """A temporary file beside path (same folder, so the rename cannot cross file systems) that
+    either becomes path (put_in_place: path's mode kept, else 0666 less the umask) or disappears
+    (remove); while it exists, SIGTERM removes it and ends the process (128 + 15). The one
+    mechanism of every atomic write: text files (_Atomic) and figures (save_figure). fd: its
+    open descriptor, the caller's to use or close; raises OSError when it cannot be made."""
+
+    def __init__(self, path: Path, suffix: str):
+        self.path = path
+        folder = path.parent if str(path.parent) else Path(".")
+        self.fd, self.name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=folder)
+        self._previous_sigterm = _on_sigterm_remove(self.name)
+
+    def put_in_place(self) -> None:
+        os.chmod(self.name, _file_mode(self.path))
+        os.replace(self.name, self.path)
+        _restore_sigterm(self._previous_sigterm)
+
+    def remove(self) -> None:
+        _remove_quietly(self.name)
+        _restore_sigterm(self._previous_sigterm)
+
+
+def _remove_quietly(name: str) -> None:
+    try:
+        os.unlink(name)
+    except OSError:
+        pass
+
+
+_NO_HANDLER = object()
+
+
+def _on_sigterm_remove(tmp: str):
+    """While a temporary output file exists, SIGTERM removes it and ends the process with the
+    signal's usual exit status (128 + 15); returns the previous handler (main thread only)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return _NO_HANDLER
+
+    def handler(signum, frame):
+        _remove_quietly(tmp)
+        os._exit(128 + signum)
+
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except (ValueError, OSError):
+        return _NO_HANDLER
+
+
+def _restore_sigterm(previous) -> None:
+    import signal
+
+    if previous is not _NO_HANDLER and previous is not None:
+        try:
+            signal.signal(signal.SIGTERM, previous)
+        except (ValueError, OSError):
+            pass
+
+
+class _Atomic:
+    """A regular file written whole or not at all (_Temporary): the text goes to a temporary
+    file in its folder, renamed over it when finished, removed when abandoned (an error, an
+    interrupt, SIGTERM)."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        try:
+            self.tmp = _Temporary(path, ".tmp")
+        except OSError as exc:
+            raise OutputError(f"{path}: cannot write output: {exc.strerror or exc}") from None
+        self.handle = os.fdopen(self.tmp.fd, "w", encoding="utf-8", newline="")
+
+    def write(self, text: str) -> None:
+        try:
+            self.handle.write(text)
+        except OSError as exc:
+            self.abandon()
+            raise OutputError(f"{self.path}: cannot write output: {exc.strerror or exc}") from None
+
+    def finish(self) -> None:
+        try:
+            self.handle.close()
+            self.tmp.put_in_place()
+        except BaseException as exc:
+            self.abandon()
+            if isinstance(exc, OSError):
+                raise OutputError(f"{self.path}: cannot write output: {exc.strerror or exc}") from None
+            raise
+
+    def abandon(self) -> None:
+        try:
+            self.handle.close()
+        except OSError:
+            pass
+        self.tmp.remove()
+
+
+class open_output:  # noqa: N801 - used as a function: `with open_output(target) as out:`
+    """An output target for text written in pieces: stdout ("-"), or a file written whole
+    or not at all.
+
+    A regular file (new or existing) is written through a temporary file in its folder,
+    renamed over it when the block ends without an error: the file keeps its mode and
+    a reader never sees half of it; on an error, an interrupt or SIGTERM the temporary
+    file is removed. A symbolic link is followed and its target replaced the same way.
+    Anything else that exists (a device such as /dev/stdout, a pipe) is opened and
+    written directly, never replaced. An existing file that is not writable, a folder
+    and an empty name are refused. Raises OutputError naming the file.
+    """
+
+    def __init__(self, target: str):
+        if target == "-":
+            self.sink = _Stdout()
+            return
+        if not target:
+            raise OutputError("cannot write output: the file name is empty")
+        path = Path(target)
+        if path.is_dir():
+            raise OutputError(f"{target}: cannot write output: is a folder")
+        if path.exists() and not path.is_file():  # through links: /dev/stdout to a pipe has no name
+            self.sink = _Direct(path, target)
+            return
+        if path.is_symlink():
+            path = Path(os.path.realpath(path))
+        if path.exists() and not os.access(path, os.W_OK):
+            raise OutputError(f"{target}: cannot write output: the file is read-only")
+        self.sink = _Atomic(path)
+
+    def __enter__(self):
+        return self.sink
+
+    def __exit__(self, kind, exc, tb):
+        if kind is None:
+            self.sink.finish()
+        else:
+            self.sink.abandon()
+        return False
+
+
+def write_output(text: str, target: str) -> None:
+    """Write text to stdout (target "-") or to the file target, whole or not at all
+    (open_output). Raises OutputError naming the file when it cannot be written."""
+    with open_output(target) as out:
+        out.write(text)
+
+
+def save_figure(fig, target, dpi: int = 120) -> Path:
+    """Save a matplotlib figure to target atomically (_Temporary: a temporary file, then rename).
+
+    The format comes from the suffix and must be one matplotlib writes (.png,
+    .pdf, .svg, ...); a folder, an empty name or an unknown suffix raise
+    OutputError naming the file. Returns the path written.
+    """
+    path = Path(target)
+    if not str(target) or path.is_dir():
+        raise OutputError(f"{target or '(empty)'}: cannot write plot: give a file name such as states.png")
+    suffix = path.suffix.lower().lstrip(".")
+    supported = fig.canvas.get_supported_filetypes()
+    if suffix not in supported:
+        allowed = ", ".join(f".{k}" for k in sorted(supported))
+        raise OutputError(f"{target}: cannot write plot: unknown format {path.suffix or '(none)'!r} (allowed: {allowed})")
+    try:
+        tmp = _Temporary(path, f".{suffix}")
+        os.close(tmp.fd)
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot write plot: {exc.strerror or exc}") from None
+    try:
+        fig.savefig(tmp.name, dpi=dpi, format=suffix)
+        tmp.put_in_place()
+    except BaseException as exc:
+        tmp.remove()
+        if isinstance(exc, OSError):
+            raise OutputError(f"{target}: cannot write plot: {exc.strerror or exc}") from None
+        raise
+    return path
