@@ -128,3 +128,46 @@ def test_a_closed_stdout_is_an_output_error(monkeypatch):
     monkeypatch.setattr(sys, "stdout", None)
     with pytest.raises(OutputError, match="stdout is closed"):
         write_output("x\n", "-")
+
+
+# ----------------------------------------------------------------------------- save_figure
+
+class _Figure:
+    """What save_figure uses of a matplotlib figure: its canvas's formats and savefig."""
+
+    def __init__(self, fail: BaseException | None = None):
+        self.fail = fail
+        self.canvas = self
+
+    def get_supported_filetypes(self):
+        return {"png": "Portable Network Graphics", "svg": "Scalable Vector Graphics"}
+
+    def savefig(self, name, dpi, format):
+        Path(name).write_text(f"{format} at {dpi} dpi\n")
+        if self.fail is not None:
+            raise self.fail
+
+
+def test_save_figure_writes_the_file_and_nothing_else(tmp_path):
+    target = tmp_path / "states.png"
+    assert files.save_figure(_Figure(), str(target), dpi=90) == target
+    assert target.read_text() == "png at 90 dpi\n"
+    assert _leftovers(tmp_path, "states.png") == []
+
+
+@pytest.mark.parametrize("fail", [OSError(28, "No space left on device"), KeyboardInterrupt()])
+def test_a_failed_figure_keeps_the_old_file_and_leaves_no_temp(tmp_path, fail):
+    target = tmp_path / "states.svg"
+    target.write_text("old plot\n")
+    with pytest.raises(OutputError if isinstance(fail, OSError) else KeyboardInterrupt):
+        files.save_figure(_Figure(fail), str(target))
+    assert target.read_text() == "old plot\n"
+    assert _leftovers(tmp_path, "states.svg") == []
+
+
+@pytest.mark.parametrize("name, reason", [("states.gif", "unknown format '.gif'"), ("", "give a file name")])
+def test_save_figure_refuses_what_it_cannot_write(tmp_path, monkeypatch, name, reason):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(OutputError, match=reason):
+        files.save_figure(_Figure(), name)
+    assert list(tmp_path.iterdir()) == []

@@ -1,15 +1,17 @@
-"""Output files and the errors of writing output: a file written whole or not at all.
+"""Where output goes, and the errors of writing it: stdout, a device, or a file written whole.
 
-A regular file is written through a temporary file in its folder and renamed
-over the target when it is finished (open_output, write_output, save_figure),
-so a reader never sees half a file; while the temporary file exists, SIGTERM
-removes it (the signal handling lives here, once). OutputError says which
-file could not be written and why, on one line; PipeClosed is the reader of a
-pipe going away.
+open_output and write_output take a target: "-" is stdout, checked (CheckedStdout:
+a closed stdout or a failed write is an OutputError, a broken pipe PipeClosed); an
+existing device or pipe is written directly; a regular file is written through a
+temporary file in its folder and renamed over the target when it is finished
+(_Temporary, also save_figure's), so a reader never sees half a file, and while
+the temporary file exists SIGTERM removes it (the signal handling lives here,
+once). OutputError says which file could not be written and why, on one line.
 """
 
 from __future__ import annotations
 
+import io
 import os
 import sys
 import tempfile
@@ -45,23 +47,65 @@ def _file_mode(path: Path) -> int:
         return 0o666 & ~umask
 
 
+def stdout_closed() -> OutputError:
+    """The error of writing to a stdout that was closed when helicalc started."""
+    return OutputError("stdout: cannot write output: stdout is closed")
+
+
+class CheckedStdout:
+    """stdout, checked: writing to a stdout that was closed when helicalc started (None) raises
+    OutputError, a broken pipe PipeClosed, any other failed write OutputError; everything else
+    is the stream's own. sys.stdout while the command line runs (streams.standard_streams), and
+    what every write to stdout goes through (open_output("-"))."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def __getattr__(self, name):  # buffer, line_buffering, ...: the stream's
+        if self._stream is None:
+            raise AttributeError(name)
+        return getattr(self._stream, name)
+
+    @property
+    def encoding(self) -> str:
+        return getattr(self._stream, "encoding", None) or "utf-8"
+
+    @property
+    def errors(self) -> str:
+        return getattr(self._stream, "errors", None) or "strict"
+
+    def _call(self, name: str, *args):
+        if self._stream is None:
+            raise stdout_closed()
+        try:
+            return getattr(self._stream, name)(*args)
+        except OSError as exc:
+            raise write_failed("stdout", exc) from None
+
+    def write(self, text):
+        return self._call("write", text)
+
+    def flush(self) -> None:
+        if self._stream is not None:
+            self._call("flush")
+
+    def isatty(self) -> bool:
+        return self._stream is not None and self._stream.isatty()
+
+    def fileno(self) -> int:
+        if self._stream is None:
+            raise io.UnsupportedOperation("stdout is closed")
+        return self._stream.fileno()
+
+
 class _Stdout:
-    """stdout as an output target: write failures become OutputError."""
+    """stdout as an output target: sys.stdout at each write, through CheckedStdout."""
 
     def write(self, text: str) -> None:
-        if sys.stdout is None:
-            raise OutputError("stdout: cannot write output: stdout is closed")
-        try:
-            sys.stdout.write(text)
-        except OSError as exc:
-            raise write_failed("stdout", exc) from None
+        CheckedStdout(sys.stdout).write(text)
 
     def finish(self) -> None:
-        try:
-            if sys.stdout is not None:
-                sys.stdout.flush()
-        except OSError as exc:
-            raise write_failed("stdout", exc) from None
+        CheckedStdout(sys.stdout).flush()
 
     def abandon(self) -> None:
         pass

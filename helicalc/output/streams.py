@@ -8,12 +8,11 @@ makes any text from input safe to echo to a terminal.
 
 from __future__ import annotations
 
-import io
 import os
 import sys
 
 from helicalc.airfoil.table import printable as _escape_controls
-from helicalc.output.files import OutputError, write_failed, write_output
+from helicalc.output.files import CheckedStdout, write_output
 
 _INVISIBLE = {c: f"\\u{ord(c):04x}" for c in "\u2028\u2029\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069"}
 
@@ -38,51 +37,6 @@ def printable_lines(text: str) -> str:
 
 # ----------------------------------------------------------------------------- the standard streams
 
-class _CheckedStdout:
-    """sys.stdout while the command line runs (standard_streams): writing to a stdout that was
-    closed when helicalc started raises OutputError, a broken pipe PipeClosed, any other
-    failed write OutputError; everything else is the stream's own."""
-
-    def __init__(self, stream):
-        self._stream = stream
-
-    def __getattr__(self, name):  # buffer, line_buffering, ...: the stream's
-        if self._stream is None:
-            raise AttributeError(name)
-        return getattr(self._stream, name)
-
-    @property
-    def encoding(self) -> str:
-        return getattr(self._stream, "encoding", None) or "utf-8"
-
-    @property
-    def errors(self) -> str:
-        return getattr(self._stream, "errors", None) or "strict"
-
-    def _call(self, name: str, *args):
-        if self._stream is None:
-            raise OutputError("stdout: cannot write output: stdout is closed")
-        try:
-            return getattr(self._stream, name)(*args)
-        except OSError as exc:
-            raise write_failed("stdout", exc) from None
-
-    def write(self, text):
-        return self._call("write", text)
-
-    def flush(self) -> None:
-        if self._stream is not None:
-            self._call("flush")
-
-    def isatty(self) -> bool:
-        return self._stream is not None and self._stream.isatty()
-
-    def fileno(self) -> int:
-        if self._stream is None:
-            raise io.UnsupportedOperation("stdout is closed")
-        return self._stream.fileno()
-
-
 class _Discard:
     """A stream that takes everything and keeps nothing (a closed or failed stderr)."""
 
@@ -105,7 +59,7 @@ class standard_streams:  # used as a function: `with standard_streams():`
     - a standard stream closed when helicalc started (``>&-``, ``2>&-``) has /dev/null
       opened on its descriptor, so that no file helicalc opens takes its place;
     - stdout: writing to a closed stdout is an OutputError, a broken pipe is PipeClosed
-      (_CheckedStdout);
+      (files.CheckedStdout);
     - stderr: a closed stderr takes messages and drops them; a failed write to stderr is
       ignored (message). Messages are never a reason to fail.
 
@@ -121,7 +75,7 @@ class standard_streams:  # used as a function: `with standard_streams():`
                 except OSError:
                     os.open(os.devnull, os.O_RDWR)  # the lowest free descriptor: fd itself
         self.stdout, self.stderr = sys.stdout, sys.stderr
-        sys.stdout = _CheckedStdout(self.stdout)
+        sys.stdout = CheckedStdout(self.stdout)
         sys.stderr = self.stderr if self.stderr is not None else _Discard()
         return self
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Iterable
 
-from helicalc.output.files import OutputError
+from helicalc.output.files import stdout_closed
 from helicalc.output.streams import printable, printable_lines
 from helicalc.results import Column
 
@@ -34,7 +34,7 @@ def _console(stream=None):
 
     stream = stream or sys.stdout
     if stream is None:
-        raise OutputError("stdout: cannot write output: stdout is closed")
+        raise stdout_closed()
     is_tty = hasattr(stream, "isatty") and stream.isatty()
     return Console(file=stream, highlight=False, soft_wrap=False, width=None if is_tty else 250)
 
