@@ -1,4 +1,6 @@
-"""Result objects shared by the physics core and the rendering layer.
+"""Result objects shared by the physics core and the output (helicalc.output), and the
+declaration of a field's output: its key, label, unit and format (output, Column), which
+helicalc.output.columns reads.
 
 Every array of RotorPerformance has one entry per operating point; every
 array of SpanwiseDistribution has shape (points, stations). Values of an

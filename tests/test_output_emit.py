@@ -135,3 +135,27 @@ def test_emit_csv_to_stdout_and_no_table(capsys):
 def test_emit_nothing_asked_is_the_table(capsys):
     assert emit(ROWS, ROWS, ["a"], False, None) is True
     assert capsys.readouterr().out == ""
+
+
+def test_json_and_csv_never_load_rich(tmp_path):
+    """rich is the tables' alone (helicalc.output.table imports it when a table is drawn): the
+    command line's start and its JSON and CSV output run without it."""
+    import subprocess
+    import sys
+
+    script = (
+        "import contextlib, io, sys\n"
+        "from helicalc import cli\n"
+        "assert 'rich' not in sys.modules, 'start-up'\n"
+        "for args in (['hover', 'caradonna_tung', '--json'], ['sweep', 'caradonna_tung', '--vz', '0:2:1', '--csv', '-']):\n"
+        "    sys.argv = ['helicalc', *args]\n"
+        "    with contextlib.redirect_stdout(io.StringIO()) as out:\n"
+        "        try:\n"
+        "            cli.main()\n"
+        "        except SystemExit as exc:\n"
+        "            assert not exc.code, exc.code\n"
+        "    assert out.getvalue(), args\n"
+        "    assert not [m for m in sys.modules if m.split('.')[0] == 'rich'], args\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr

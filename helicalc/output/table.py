@@ -12,9 +12,9 @@ from __future__ import annotations
 import sys
 from collections.abc import Iterable
 
+from helicalc.output.columns import Column
 from helicalc.output.files import stdout_closed
 from helicalc.output.streams import printable, printable_lines
-from helicalc.results import Column
 
 
 def _cell(value, fmt: str) -> str:
