@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from helicalc.results import Column, RotorPerformance, SpanwiseDistribution, output_columns
+from helicalc.theory.bemt.options import BemtOptions
 
 # ----------------------------------------------------------------------------- hover and sweep (helicalc.api.result)
 
@@ -62,6 +63,16 @@ SPANWISE = tuple(col for _, col in output_columns(SpanwiseDistribution))
 """The blade-station columns, from SpanwiseDistribution's own fields."""
 
 
+_AXIAL = {c.key: c for c in (*CONDITION_COLUMNS.values(), *STATUS, *TOTALS)}
+"""A hover record's columns by key: the performance and theory records take theirs where a key
+is the same quantity, shown the same way."""
+
+
+def _pick(catalogue: dict, *keys: str) -> tuple[Column, ...]:
+    """The columns of keys in catalogue, in that order."""
+    return tuple(catalogue[k] for k in keys)
+
+
 def model_columns(options) -> tuple[Column, ...]:
     """How a row was computed: SECTION_COLUMNS and the solver options' own columns."""
     return SECTION_COLUMNS + tuple(col for _, col in output_columns(type(options)))
@@ -81,29 +92,28 @@ VALIDATION = (
 )
 
 
-# ----------------------------------------------------------------------------- performance commands
-# Columns of trim, ceiling, autorotation and check (helicalc/commands/performance.py).
+# ----------------------------------------------------------------------------- performance (trim, ceiling, autorotation, check)
 
 PERFORMANCE_COLUMNS = {c.key: c for c in (
     Column("weight_kg", "weight", "kg", ".5g"),
     Column("download_fraction", "download", "-", ".4g"),
-    Column("altitude_m", "altitude", "m", ".5g"),
-    Column("climb_rate_m_s", "climb rate", "m/s", ".4g"),
-    Column("rpm", "rotor speed", "rpm", ".5g"),
-    Column("density_kg_m3", "density", "kg/m^3", ".5g"),
+    _AXIAL["altitude_m"],
+    _AXIAL["climb_rate_m_s"],
+    _AXIAL["rpm"],
+    _AXIAL["density_kg_m3"],
     Column("status", "status", "", ""),
-    Column("converged", "converged", "", ""),
-    Column("flow_state", "flow state", "", ""),
+    _AXIAL["converged"],
+    _AXIAL["flow_state"],
     Column("empirical", "empirical (vortex-ring curve)", "", ""),
     Column("required_thrust_n", "required thrust", "N", ".5g"),
     Column("collective_deg", "collective", "deg", ".4f"),
-    Column("thrust_n", "thrust", "N", ".5g"),
-    Column("torque_nm", "torque", "N m", ".5g"),
+    _AXIAL["thrust_n"],
+    _AXIAL["torque_nm"],
     Column("power_w", "main-rotor power", "W", ".5g"),
-    Column("figure_of_merit", "figure of merit", "-", ".4f"),
-    Column("ct_over_sigma", "C_T/sigma", "-", ".4g"),
+    _AXIAL["figure_of_merit"],
+    _AXIAL["ct_over_sigma"],
     Column("cp", "C_P", "-", ".4g"),
-    Column("tip_mach", "tip Mach", "-", ".4f"),
+    _AXIAL["tip_mach"],
     Column("max_thrust_n", "max thrust below stall", "N", ".5g"),
     Column("max_thrust_collective_deg", "collective of max thrust", "deg", ".4g"),
     Column("tail_rotor_status", "tail rotor", "", ""),
@@ -122,16 +132,10 @@ PERFORMANCE_COLUMNS = {c.key: c for c in (
     Column("vz_over_vh", "V_z / v_h", "-", ".4g"),
     Column("supported_weight_kg", "weight carried (T/g)", "kg", ".5g"),
     Column("hover_power_w", "power at V_z = 0", "W", ".5g"),
+    *model_columns(BemtOptions()),
 )}
-
-def _with_model_columns(columns: dict) -> dict:
-    """columns and the keys that say how a row was computed (model_columns)."""
-    from helicalc.theory.bemt.options import BemtOptions
-
-    return {**columns, **{c.key: c for c in model_columns(BemtOptions())}}
-
-
-PERFORMANCE_COLUMNS = _with_model_columns(PERFORMANCE_COLUMNS)
+"""Every key of a trim, ceiling or autorotation record (helicalc.api.performance), and the
+keys that say how it was computed (model_columns)."""
 
 DESIGN_CHECK_COLUMNS = (
     Column("label", "quantity", "", ""),
@@ -166,28 +170,25 @@ MOMENTUM_SUMMARY = (
     Column("power_loading_kg_hp", "power loading", "kg/hp", ".4g"),
 )
 
-MOMENTUM_POINTS = (
+MOMENTUM_THEORY = {c.key: c for c in (
     Column("climb_rate_m_s", "V_z", "m/s", ".4g"),
     Column("climb_ratio", "V_z/v_h", "-", ".4g"),
     Column("induced_velocity_m_s", "V_i", "m/s", ".4g"),
     Column("induced_ratio", "V_i/v_h", "-", ".4g"),
     Column("axial_velocity_m_s", "V_z+V_i", "m/s", ".4g"),
+    Column("axial_ratio", "(V_z+V_i)/v_h", "-", ".4g"),
     Column("ideal_power_w", "ideal power T(V_z+V_i)", "W", ".5g"),
     Column("branch", "relation", "", ""),
     Column("momentum_valid", "momentum theory", "", ""),
-    Column("flow_state", "flow state", "", ""),
-)
+    _AXIAL["flow_state"],
+)}
+"""A point of axial momentum theory (helicalc momentum, helicalc states)."""
 
-STATES = (
-    Column("climb_ratio", "V_z/v_h", "-", ".4g"),
-    Column("induced_ratio", "V_i/v_h", "-", ".4g"),
-    Column("axial_ratio", "(V_z+V_i)/v_h", "-", ".4g"),
-    Column("climb_rate_m_s", "V_z", "m/s", ".4g"),
-    Column("induced_velocity_m_s", "V_i", "m/s", ".4g"),
-    Column("branch", "relation", "", ""),
-    Column("momentum_valid", "momentum theory", "", ""),
-    Column("flow_state", "flow state", "", ""),
-)
+MOMENTUM_POINTS = _pick(MOMENTUM_THEORY, "climb_rate_m_s", "climb_ratio", "induced_velocity_m_s", "induced_ratio",
+                        "axial_velocity_m_s", "ideal_power_w", "branch", "momentum_valid", "flow_state")
+
+STATES = _pick(MOMENTUM_THEORY, "climb_ratio", "induced_ratio", "axial_ratio", "climb_rate_m_s",
+               "induced_velocity_m_s", "branch", "momentum_valid", "flow_state")
 
 CASTLES_GRAY = (
     Column("descent_ratio", "V/v_h (descent)", "-", ".3g"),
@@ -197,7 +198,7 @@ CASTLES_GRAY = (
     Column("published_fit", "fit, kappa 1.15", "-", ".3f"),
     Column("momentum", "momentum theory", "-", ".3f"),
     Column("difference", "measured (T) - curve", "-", "+.3f"),
-    Column("flow_state", "flow state", "", ""),
+    _AXIAL["flow_state"],
 )
 
 BET = (
