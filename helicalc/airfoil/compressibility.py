@@ -1,6 +1,7 @@
 """Compressibility rules on C_L for a section polar measured at one Mach number.
 
-One frozen dataclass per rule, each with a ``name`` and a method
+One frozen dataclass per rule, each with a ``name``, ``active`` (whether the
+Mach number changes anything) and a method
 ``lift(cl, mach, reference_mach) -> C_L`` [-], and one registry,
 COMPRESSIBILITY, from the name a polar file or rotor file gives to the rule:
 
@@ -54,6 +55,7 @@ class NoCompressibility:
 
     name: str = field(default="none", init=False)
     summary: ClassVar[str] = "C_L as measured at every Mach number"
+    active: ClassVar[bool] = False  # the Mach number changes nothing
 
     def factor(self, mach, reference_mach: float = 0.0):
         """C_L(M) / C_L(M_ref) [-] at Mach number mach [-]: 1 (an array of mach's shape)."""
@@ -76,6 +78,7 @@ class PrandtlGlauert:
 
     name: str = field(default="prandtl-glauert", init=False)
     summary: ClassVar[str] = "C_L / sqrt(1 - M^2), referred to the table's Mach number (Glauert 1928)"
+    active: ClassVar[bool] = True
 
     def factor(self, mach, reference_mach: float = 0.0):
         """C_L(M) / C_L(M_ref) [-] = beta_ref / beta at Mach number mach [-] for a polar measured
@@ -105,6 +108,7 @@ class KarmanTsien:
 
     name: str = field(default="karman-tsien", init=False)
     summary: ClassVar[str] = "Karman-Tsien rule on C_L, referred to the table's Mach number (Tsien 1939)"
+    active: ClassVar[bool] = True
 
     def lift(self, cl, mach, reference_mach: float = 0.0):
         """C_L [-] at Mach number mach [-] from C_L cl [-] measured at reference_mach [-]."""
@@ -255,6 +259,7 @@ class CompressibleStall:
     summary: ClassVar[str] = ("Prandtl-Glauert on attached lift; C_Lmax and stall incidence fall "
                               "with M; Korn/Lock drag rise (needs thickness)")
     needs_incidence: ClassVar[bool] = True
+    active: ClassVar[bool] = True
 
     @staticmethod
     def clmax_ratio(mach):

@@ -41,6 +41,7 @@ from helicalc.results import OperatingConditions
 from helicalc.rotor import REFERENCE_STATION, Rotor
 from helicalc.theory.bemt.options import BemtOptions
 from helicalc.theory.forward.options import DEFAULT_LOCK_NUMBER, BladeFlap, ForwardOptions
+from helicalc.theory.losses import loss_model
 
 RPM_TO_RAD_S = math.pi / 30.0  # [rad/s per rpm]
 CELSIUS_TO_KELVIN = 273.15  # [K]
@@ -493,8 +494,8 @@ def load_study(source=None, flight_path=None, **overrides) -> Study:
         cyclic_lat=math.radians(flight.get("cyclic_lat_deg", 0.0)),
     )
     rotor, airfoil_label, polar_name = build_rotor(section, rotor_path)
-    if solver.get("root_loss") == "prandtl" and section.root_cutout_m <= 0:
-        raise ConfigError(rotor_path, "solver.root_loss", "\"prandtl\" needs rotor.root_cutout_m > 0")
+    if "root_loss" in solver and loss_model(solver["root_loss"]).active and section.root_cutout_m <= 0:
+        raise ConfigError(rotor_path, "solver.root_loss", f"\"{solver['root_loss']}\" needs rotor.root_cutout_m > 0")
     forward_choices = {k: solver.pop(k) for k in FORWARD_SOLVER_KEYS if k in solver}
     options = BemtOptions(**solver)
     forward = ForwardOptions(**{"inflow" if k == "forward_inflow" else k: v for k, v in forward_choices.items()},

@@ -6,7 +6,8 @@ cutout): the finite number of blades sheds the circulation in discrete
 vortices, so the mean induced flow over an annulus is larger than the flow at
 the blade. helicalc multiplies the tip and root factors (Ning 2014).
 
-To add a model: one frozen dataclass here with ``name``, ``summary``, ``tip``
+To add a model: one frozen dataclass here with ``name``, ``summary``, ``active``
+(whether F can differ from 1: a root loss needs a root cutout then), ``tip``
 and ``root`` (the factor itself) and ``tip_constant`` / ``root_constant`` with
 ``factor`` (the same factor split into what depends on the station only, computed
 once per solve, and what depends on the inflow angle: the signatures of
@@ -34,6 +35,7 @@ class NoLoss:
 
     name: str = "none"
     summary: ClassVar[str] = "F = 1"
+    active: ClassVar[bool] = False  # F = 1 everywhere: nothing to compute
 
     def tip(self, blades, r_over_r, abs_sin_phi):
         """F = 1 [-]."""
@@ -71,6 +73,7 @@ class PrandtlLoss:
 
     name: str = "prandtl"
     summary: ClassVar[str] = "Prandtl's factor, Glauert's sin(phi) form (Prandtl 1919, Glauert 1935)"
+    active: ClassVar[bool] = True
 
     def tip(self, blades, r_over_r, abs_sin_phi):
         """Tip factor F [-] at x = r/R [-] with |sin(phi)| [-] (factor of tip_constant)."""

@@ -18,10 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from helicalc.airfoil.reynolds import reynolds_number
-from helicalc.atmosphere import GAS_CONSTANT_AIR, HEAT_CAPACITY_RATIO
 from helicalc.results import OperatingConditions
 from helicalc.rotor import REFERENCE_STATION, BladeStations
+from helicalc.theory.elements import section_reynolds
 
 
 @dataclass(frozen=True)
@@ -57,19 +56,6 @@ class ElementGrid:
     @property
     def size(self) -> int:
         return math.prod(self.shape)
-
-
-def temperature_of(speed_of_sound):
-    """Static temperature T = a^2 / (gamma R) [K] from the speed of sound a [m/s] (ideal gas)."""
-    return np.asarray(speed_of_sound, dtype=float) ** 2 / (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR)
-
-
-def section_reynolds(density, tangential_velocity, normal_velocity, chord, speed_of_sound):
-    """Section Reynolds number rho sqrt(U_T^2 + U_P^2) c / mu [-] of the free stream at an
-    element (no induced flow): density [kg/m^3], velocities [m/s], chord [m], speed of
-    sound [m/s] (mu from Sutherland's law at its temperature)."""
-    speed = np.hypot(tangential_velocity, normal_velocity)
-    return reynolds_number(density, speed, chord, temperature_of(speed_of_sound))
 
 
 def reference_reynolds(rotor, density, omega, climb_rate, speed_of_sound) -> np.ndarray:

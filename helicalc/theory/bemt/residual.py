@@ -7,7 +7,8 @@ the normal and tangential force coefficients
 
     C_n = C_L cos(phi) - C_D sin(phi),   C_t = C_L sin(phi) + C_D cos(phi)
 
-(lecture notes eq. 4.4, 4.12-4.13). The inflow model (helicalc.theory.inflow)
+(lecture notes eq. 4.4, 4.12-4.13): the blade-element model of
+helicalc.theory.elements, shared with forward flight. The inflow model (helicalc.theory.inflow)
 puts them into its momentum balance and returns the residual R(phi), zero at
 the solution; the loss model gives the factor F it uses. Nothing here knows
 which inflow model or which loss model it is given.
@@ -23,13 +24,16 @@ from __future__ import annotations
 import numpy as np
 
 from helicalc.theory.bemt.grid import ElementGrid
+from helicalc.theory.elements import BladeElements, LossProduct, axial_mach, reads_mach
 
 
 class ElementProblem:
     """The residual of every element of a grid, for one rotor and one set of options.
 
     rotor: geometry and polar; grid: ElementGrid; options: BemtOptions (its
-    tip_loss, root_loss and inflow are model objects). evaluate(phi, i) gives
+    tip_loss, root_loss and inflow are model objects). elements: the blade-element
+    model (helicalc.theory.elements.BladeElements, its losses the LossProduct at the
+    grid's stations). evaluate(phi, i) gives
     the residual and the element quantities at inflow angles phi [rad] of the
     elements i (flat indices).
     """
@@ -37,11 +41,9 @@ class ElementProblem:
     def __init__(self, rotor, grid: ElementGrid, options):
         self.grid = grid
         self.polar = rotor.polar
-        self.with_reynolds = grid.reynolds is not None
+        self.reynolds = grid.reynolds
         self.blades = rotor.blades
         self.opts = options
-        self.tip_loss = options.tip_loss
-        self.root_loss = options.root_loss
         self.inflow = options.inflow
         self.kappa = 2.0 / options.contraction_ratio**2
         self.x0 = rotor.root_cutout_ratio
@@ -58,32 +60,23 @@ class ElementProblem:
         self.climb = self.lam > 0
         self.any_climb = bool(np.count_nonzero(self.climb))
         self.any_axial_motion = self.any_climb or bool(np.count_nonzero(self.descent))
-        if options.root_loss.name != "none" and self.x0 <= 0:
+        if options.root_loss.active and self.x0 <= 0:
             raise ValueError("root loss needs a root cutout > 0")
-        # the station parts of the loss factors, once per solve
-        self.tip_constant = self.tip_loss.tip_constant(self.blades, self.x)
-        self.root_constant = (self.root_loss.root_constant(self.blades, self.x, self.x0)
-                              if options.root_loss.name != "none" else None)
-        self.uses_mach = getattr(self.polar, "compressibility", "none") != "none" or np.size(
-            getattr(self.polar, "mach", ())) > 1
+        # the blade-element model, with the station parts of the loss factors once per solve
+        self.losses = LossProduct.of(options.tip_loss, options.root_loss, self.blades, self.x, self.x0)
+        self.elements = BladeElements(self.polar, self.losses)
+        self._loss, self._sections = self.losses.factor, self.elements.sections  # (bound once: the hot path)
+        self.uses_mach = reads_mach(self.polar)
         self.kappa_lam = self.kappa * self.lam  # the inflow model's per-element constants
         self.quarter_sigma_r = 0.25 * self.sigma_r
 
     def loss(self, abs_s, i):
-        """Loss factor F [-] (tip times root) at |sin(phi)| abs_s of elements i."""
-        tip = None if self.tip_constant is None else self.tip_constant[i]
-        f = self.tip_loss.factor(tip, abs_s)
-        if self.root_constant is not None:
-            f = f * self.root_loss.factor(self.root_constant[i], abs_s)
-        if type(f) is np.ndarray and f.ndim:  # (np.ndim's answer without its wrapper)
-            return f
-        return np.broadcast_to(f, np.shape(abs_s))
+        """Loss factor F [-] (tip times root) at |sin(phi)| abs_s of elements i, of abs_s's shape."""
+        return self._loss(abs_s, i, True)
 
     def section(self, alpha, mach, i):
         """(C_L, C_D) [-] of elements i at incidence alpha [rad] and Mach number mach [-]."""
-        if self.with_reynolds:
-            return self.polar.coefficients(alpha, mach, self.grid.reynolds[i])
-        return self.polar.coefficients(alpha, mach)
+        return self.elements.coefficients(alpha, mach, None if self.reynolds is None else self.reynolds[i])
 
     def evaluate(self, phi, i, loads=True):
         """Residual and the quantities behind it at inflow angles phi [rad] for elements i.
@@ -96,19 +89,12 @@ class ElementProblem:
         """
         s, c = np.sin(phi), np.cos(phi)
         abs_s = np.abs(s)
-        f = self.loss(abs_s, i)
-        alpha = self.theta[i] - phi
-        mach = ct = None
-        if loads or self.uses_mach:
-            mach = np.maximum(c, 1e-12)  # the polar's Mach number, omega_r / (max(c, 1e-12) sound), in place
-            mach *= self.sound[i]
-            np.divide(self.omega_r[i], mach, out=mach)
-        cl, cd = self.section(alpha, mach, i)
-        cn = cl * c  # cl c - cd s and cl s + cd c, in place
-        cn -= cd * s
-        if loads:
-            ct = cl * s
-            ct += cd * c
+        f = self._loss(abs_s, i, True)
+        mach = None
+        if loads or self.uses_mach:  # the polar's Mach number, omega_r / (max(c, 1e-12) sound)
+            mach = axial_mach(self.omega_r[i], c, self.sound[i])
+        alpha, cl, cd, cn, ct = self._sections(self.theta[i], phi, s, c, mach,
+                                               None if self.reynolds is None else self.reynolds[i], None, loads)
         residual, extra = self.inflow.residual(self, i, s, c, abs_s, f, cl, cn)
         return residual, s, c, f, alpha, mach, cl, cd, cn, ct, extra
 

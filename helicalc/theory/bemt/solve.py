@@ -39,6 +39,7 @@ from helicalc.theory.bemt.grid import axial_grid, grid_subset, grids_joined
 from helicalc.theory.bemt.integrate import integrate
 from helicalc.theory.bemt.options import BemtOptions
 from helicalc.theory.bemt.residual import ElementProblem, element_loads
+from helicalc.theory.elements import axial_mach
 from helicalc.theory.rootfind import find_roots
 
 ALL = slice(None)  # the element index of "every element": a view, not a copy
@@ -173,7 +174,7 @@ def _search_offsets(prob, idx, phi0, span):
     # in that order (fine, tail) the samples are already ascending where every one applies; the
     # loss samples (NaN but where a loss constant is small) after them; sorted where needed
     unsorted = ~(reach > fine[-1]) | ~(tail[0] > _SEARCH_WINDOW)
-    for constant in (prob.tip_constant, prob.root_constant):
+    for constant in (prob.losses.tip_constant, prob.losses.root_constant):
         if constant is None:
             continue
         g = constant[idx]
@@ -335,7 +336,7 @@ def _attached(prob, alpha, phi, i):
     (at the Mach number of inflow angle phi [rad]): its secant lift slopes C_L / alpha at
     alpha and at alpha / 2 agree within _ATTACHED (a linear lift curve; past stall the
     secant slope falls). True for |alpha| below 1e-3 rad."""
-    mach = prob.omega_r[i] / (np.maximum(np.cos(phi), 1e-12) * prob.sound[i]) if prob.uses_mach else None
+    mach = axial_mach(prob.omega_r[i], np.cos(phi), prob.sound[i]) if prob.uses_mach else None
     cl, _ = prob.section(alpha, mach, i)
     half, _ = prob.section(0.5 * alpha, mach, i)
     return (np.abs(alpha) < 1e-3) | (np.abs(2.0 * half - cl) <= _ATTACHED * np.abs(cl))

@@ -23,7 +23,9 @@ reads the polar's own 360-degree extension at alpha = theta - phi wrapped to
 [-pi, pi). The Mach number is the resultant's, U / a with
 U = Omega R sqrt(u_T^2 + u_P^2) (advancing-tip compressibility); the Reynolds
 number, where the polar needs it, is the free stream's at the element (no
-induced flow), as in axial flight.
+induced flow), as in axial flight. The angles, Mach number, section coefficients and
+loss factor are the blade-element model of helicalc.theory.elements, the axial
+solver's own.
 
 Per blade and unit span: dL = q c C_L, dD = q c C_D with q = rho U^2 / 2; the
 force normal to the disc dF_z = dL cos(phi) - dD sin(phi) and the in-plane
@@ -38,8 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from helicalc.airfoil.polar import wrap_angle
-from helicalc.theory.bemt.grid import section_reynolds
+from helicalc.theory.elements import BladeElements, LossProduct, inflow_angle, resultant_mach, section_reynolds
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,9 @@ class DiscElements:
 
     rotor: geometry and polar; blade: BladeStations; azimuth psi [rad] (azimuths,);
     state: DiscState; hinge_ratio e = hinge offset / R [-]; tip_loss, root_loss: loss
-    model objects (helicalc.theory.losses).
+    model objects (helicalc.theory.losses). losses: their LossProduct on the stations'
+    axis; model: the blade-element model (helicalc.theory.elements.BladeElements, with
+    reversed flow).
     """
 
     def __init__(self, rotor, blade, azimuth, state: DiscState, hinge_ratio, tip_loss, root_loss):
@@ -99,10 +102,9 @@ class DiscElements:
         self.sound = col["speed_of_sound"]
         self.sigma_r = blade.local_solidity[None, None, :]
         self.chord = blade.chord[None, None, :]
-        self.tip_loss, self.root_loss = tip_loss, root_loss
-        self.tip_constant = tip_loss.tip_constant(rotor.blades, blade.r_over_r)
-        self.root_constant = (root_loss.root_constant(rotor.blades, blade.r_over_r, rotor.root_cutout_ratio)
-                              if root_loss.name != "none" else None)
+        # the blade-element model: the loss factors' station parts once, on the stations' axis
+        self.losses = LossProduct.of(tip_loss, root_loss, rotor.blades, x, rotor.root_cutout_ratio)
+        self.model = BladeElements(rotor.polar, self.losses, reversed_flow=True)
         self.reynolds = None
         if getattr(rotor.polar, "needs_reynolds", False):
             tip = np.broadcast_to(self.tip_speed, self.shape)
@@ -112,10 +114,7 @@ class DiscElements:
 
     def loss_factor(self, abs_sin_phi):
         """Tip times root loss factor F [-] at |sin(phi)| (elements' shape, or broadcastable)."""
-        tip = None if self.tip_constant is None else self.tip_constant[None, None, :]
-        f = self.tip_loss.factor(tip, abs_sin_phi)
-        if self.root_constant is not None:
-            f = f * self.root_loss.factor(self.root_constant[None, None, :], abs_sin_phi)
+        f = self.losses.factor(abs_sin_phi)
         return np.broadcast_to(f, np.broadcast_shapes(np.shape(abs_sin_phi), self.shape))
 
     def flat(self, name):
@@ -126,11 +125,11 @@ class DiscElements:
             cache[name] = None if value is None else np.ascontiguousarray(np.broadcast_to(value, self.shape)).ravel()
         return cache[name]
 
-    def sections(self, lambda_i, lift_factor=1.0, index=None):
+    def sections(self, lambda_i, lift_factor=None, index=None):
         """Angles and section coefficients at induced inflow lambda_i [-] (broadcastable to
         the elements; with index, the flat elements index only): a dict of u_P, phi, alpha
         [rad], speed2 = u_T^2 + u_P^2 [-], mach, cl, cd (C_L times lift_factor, a loss
-        factor applied to lift), cnz and cx, the force coefficients normal to the disc and
+        factor applied to lift; None: 1), cnz and cx, the force coefficients normal to the disc and
         against the rotation [-], abs_sin_phi."""
         if index is None:
             u_t, u_p_free, theta = self.u_t, self.u_p_free, self.theta
@@ -140,18 +139,13 @@ class DiscElements:
             tip_speed, sound = self.flat("tip_speed")[index], self.flat("sound")[index]
             reynolds = None if self.reynolds is None else self.flat("reynolds")[index]
         u_p = u_p_free + lambda_i
-        phi = np.arctan2(u_p, u_t)
-        alpha = wrap_angle(theta - phi)
+        phi = inflow_angle(u_t, u_p)
         speed2 = u_t**2 + u_p**2
-        mach = np.sqrt(speed2) * tip_speed / sound
-        if reynolds is not None:
-            cl, cd = self.rotor.polar.coefficients(alpha, mach, reynolds)
-        else:
-            cl, cd = self.rotor.polar.coefficients(alpha, mach)
-        cl = cl * lift_factor
+        mach = resultant_mach(speed2, tip_speed, sound)
         s, c = np.sin(phi), np.cos(phi)
+        alpha, cl, cd, cnz, cx = self.model.sections(theta, phi, s, c, mach, reynolds, lift_factor)
         return {"u_p": u_p, "phi": phi, "alpha": alpha, "speed2": speed2, "mach": mach, "cl": cl, "cd": cd,
-                "cnz": cl * c - cd * s, "cx": cl * s + cd * c, "abs_sin_phi": np.abs(s)}
+                "cnz": cnz, "cx": cx, "abs_sin_phi": np.abs(s)}
 
 
 @dataclass(frozen=True)

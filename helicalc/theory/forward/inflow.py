@@ -110,16 +110,11 @@ class AnnulusInflow:
         sigma = np.ascontiguousarray(np.broadcast_to(elements.sigma_r, shape)).ravel()
         mu = np.ascontiguousarray(np.broadcast_to(elements.mu, shape)).ravel()
         lam_c = np.ascontiguousarray(np.broadcast_to(elements.lambda_c, shape)).ravel()
-        tip = elements.tip_constant
-        tip = None if tip is None else np.ascontiguousarray(np.broadcast_to(tip, shape)).ravel()
-        root = elements.root_constant
-        root = None if root is None else np.ascontiguousarray(np.broadcast_to(root, shape)).ravel()
+        losses = elements.losses.spread(shape)
 
         def balance(lam, index):
             sec = elements.sections(lam, index=index)
-            f = elements.tip_loss.factor(None if tip is None else tip[index], sec["abs_sin_phi"])
-            if root is not None:
-                f = f * elements.root_loss.factor(root[index], sec["abs_sin_phi"])
+            f = losses.factor(sec["abs_sin_phi"], index)
             return sigma[index] * sec["speed2"] * sec["cnz"] - kappa * f * lam * np.hypot(mu[index], lam_c[index] + lam)
 
         everything = np.arange(n)
