@@ -69,16 +69,15 @@ def test_lift_factor_multiplies_lift_only():
 
 
 def test_reversed_flow_wraps_the_incidence():
-    """Reversed flow: phi = atan2(u_P, u_T) near pi with u_T < 0, theta - phi below -pi, read as
-    the incidence wrapped into [-pi, pi); without reversed flow the difference stays as it is."""
-    theta = np.array([0.1])
+    """Reversed flow: phi = atan2(u_P, u_T) near pi with u_T < 0; a pitch written one turn down
+    puts theta - phi below -pi, read as the incidence wrapped into [-pi, pi) (the same
+    section); without reversed flow the difference stays as it is."""
     phi = inflow_angle(np.array([-0.3]), np.array([0.01]))
     assert phi[0] > math.pi / 2
     s, c = np.sin(phi), np.cos(phi)
-    wrapped, *_ = _model(reversed_flow=True).sections(np.array([0.1 - 2 * math.pi]), phi, s, c, None)
-    assert -math.pi <= wrapped[0] < math.pi
-    assert wrapped[0] == pytest.approx(0.1 - phi[0] if 0.1 - phi[0] >= -math.pi else 0.1 - phi[0] + 2 * math.pi,
-                                       abs=1e-12)
+    theta = np.array([0.1 - 2 * math.pi])
+    wrapped, *_ = _model(reversed_flow=True).sections(theta, phi, s, c, None)
+    assert wrapped[0] == pytest.approx(0.1 - phi[0], abs=1e-12) and -math.pi <= wrapped[0] < math.pi
     plain, *_ = _model().sections(theta, phi, s, c, None)
     np.testing.assert_array_equal(plain, theta - phi)
 

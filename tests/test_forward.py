@@ -21,7 +21,7 @@ from helicalc.theory.forward import (
     trim_propulsive,
     trim_wind_tunnel,
 )
-from helicalc.theory.forward.inflow import LinearInflow
+from helicalc.theory.forward.inflow import FORWARD_INFLOW_MODELS, MEAN_INFLOW, LinearInflow
 
 A = 5.7  # [1/rad] lift-curve slope of the analytic section
 OMEGA = 40.0  # [rad/s]
@@ -96,6 +96,26 @@ def test_linear_inflow_gradients_vanish_in_hover_and_follow_drees():
     chi = math.atan2(0.2, 0.02)
     assert k_x[1] == pytest.approx(4 / 3 * (1 - math.cos(chi) - 1.8 * 0.04) / math.sin(chi), rel=1e-12)
     assert k_y[1] == pytest.approx(-0.4)
+
+
+def test_inflow_models_name_their_rotor_unknowns_and_equations():
+    """uniform and linear carry lambda_0 (MEAN_INFLOW) closed by Glauert's equation; annulus
+    carries none and adds no equation; a hinged blade's solve converges with either."""
+    mu, lam_c, ct = np.array([0.1]), np.array([0.01]), np.array([0.006])
+    values = {MEAN_INFLOW: np.array([0.04])}
+    for name in ("uniform", "linear"):
+        model = FORWARD_INFLOW_MODELS[name]
+        assert model.unknowns == (MEAN_INFLOW,)
+        (glauert,) = model.equations(mu, lam_c, values, ct)
+        assert glauert[0] == pytest.approx(2 * 0.04 * math.hypot(0.1, 0.05) - 0.006, rel=1e-14)
+    annulus = FORWARD_INFLOW_MODELS["annulus"]
+    assert annulus.unknowns == () and annulus.equations(mu, lam_c, values, ct) == []
+    rotor = _rigid()
+    cond = ForwardConditions.broadcast(20.0, 0.0, 0.0, OMEGA, 1.2, 340.0)
+    for name in ("uniform", "annulus"):
+        opts = ForwardOptions(inflow=name, flapping="hinged", bemt=BemtOptions(stations=20))
+        s = solve_forward(rotor, cond, math.radians(8.0), 0.0, 0.0, opts, BladeFlap.of(rotor))
+        assert s.converged[0] and s.thrust[0] > 0, name
 
 
 def test_annulus_inflow_at_zero_advance_ratio_is_the_axial_bemt():

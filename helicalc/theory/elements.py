@@ -79,8 +79,10 @@ def reads_mach(polar) -> bool:
     """Whether the polar's C_L or C_D depends on the Mach number: a compressibility rule that
     does something (helicalc.airfoil.compressibility, its ``active``), or a table at several
     Mach numbers."""
-    rule = compressibility_model(getattr(polar, "compressibility", "none"))
-    return rule.active or np.size(getattr(polar, "mach", ())) > 1
+    if compressibility_model(getattr(polar, "compressibility", "none")).active:
+        return True
+    mach = getattr(polar, "mach", None)
+    return mach is not None and np.size(mach) > 1
 
 
 @dataclass(frozen=True)
@@ -119,16 +121,16 @@ class LossProduct:
         the stations at (an index of the constants) only: the tip factor times the root factor.
         A float 1.0 when neither model has a station constant, unless full: then always an
         array of abs_sin_phi's shape (a read-only view where F is one number)."""
-        tip, root = self.tip_constant, self.root_constant
-        if at is not None:
-            tip = None if tip is None else tip[at]
-            root = None if root is None else root[at]
+        tip = self.tip_constant
+        if tip is not None and at is not None:
+            tip = tip[at]
         f = self.tip.factor(tip, abs_sin_phi)
+        root = self.root_constant
         if root is not None:
-            f = f * self.root.factor(root, abs_sin_phi)
-        if not full or (type(f) is np.ndarray and f.ndim):  # (np.ndim's answer without its wrapper)
-            return f
-        return np.broadcast_to(f, np.shape(abs_sin_phi))
+            f = f * self.root.factor(root if at is None else root[at], abs_sin_phi)
+        if full and not (type(f) is np.ndarray and f.ndim):  # (np.ndim's answer without its wrapper)
+            return np.broadcast_to(f, np.shape(abs_sin_phi))
+        return f
 
 
 @dataclass(frozen=True)

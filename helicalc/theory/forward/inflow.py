@@ -4,7 +4,9 @@ Each model gives lambda_i(x, psi) [-] (induced velocity / Omega R, positive down
 through the disc) for K rotor states. ``uniform`` and ``linear`` carry one
 rotor-level unknown, the mean induced inflow lambda_0, closed by Glauert's
 momentum equation; ``annulus`` solves a local momentum balance at every
-element and has none.
+element and has none. Each model says so itself: ``unknowns`` (the names of
+its rotor-level unknowns), ``equations`` (theirs) and ``induced`` (lambda_i
+and the sections at it).
 
 - uniform: lambda_i = lambda_0 with
   2 lambda_0 sqrt(mu^2 + lambda^2) = C_T, lambda = lambda_c + lambda_0
@@ -43,6 +45,8 @@ import numpy as np
 from helicalc.models import lookup
 from helicalc.theory.rootfind import find_roots
 
+MEAN_INFLOW = "lambda_0"  # the name of the rotor-level unknown of uniform and linear inflow
+
 # first-sign-change search of the annulus balance, outward from lambda_i = 0 [-]
 _ANNULUS_SAMPLES = np.array([0.002, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16, 0.32, 0.64])
 
@@ -53,7 +57,7 @@ class UniformInflow:
 
     name: str = "uniform"
     summary: ClassVar[str] = "uniform induced inflow, Glauert's momentum (Glauert 1926)"
-    rotor_unknowns: ClassVar[int] = 1
+    unknowns: ClassVar[tuple[str, ...]] = (MEAN_INFLOW,)
 
     def distribution(self, elements, lambda_0):
         """lambda_i [-] (K, 1, 1) for lambda_0 [-] (K,)."""
@@ -63,6 +67,23 @@ class UniformInflow:
         """The loss factor F [-] on lift at the wake's mean helix angle (K, 1, stations)."""
         lam = elements.lambda_c + np.asarray(lambda_0, dtype=float)[:, None, None]
         return elements.loss_factor(np.abs(lam) / np.hypot(lam, elements.x))
+
+    def induced(self, elements, values: dict, kappa: float):
+        """lambda_i [-] (broadcastable to the elements) and the sections there
+        (DiscElements.sections, with the lift_factor F [-] of every element) for the
+        variables values (MEAN_INFLOW: lambda_0 [-] (K,)); kappa [-] is not used."""
+        lambda_0 = values[MEAN_INFLOW]
+        lam_i = self.distribution(elements, lambda_0)
+        f = self.lift_factor(elements, lambda_0)
+        sec = elements.sections(lam_i, lift_factor=f)
+        sec["lift_factor"] = np.broadcast_to(f, elements.shape)
+        return lam_i, sec
+
+    def equations(self, mu, lambda_c, values: dict, ct) -> list:
+        """The model's equations [-] (each (K,), zero when satisfied): Glauert's balance at
+        advance ratio mu [-], free-stream inflow lambda_c [-], thrust coefficient ct [-] and
+        lambda_0 = values[MEAN_INFLOW] [-]."""
+        return [self.momentum_equation(mu, lambda_c, values[MEAN_INFLOW], ct)]
 
     @staticmethod
     def momentum_equation(mu, lambda_c, lambda_0, ct):
@@ -99,7 +120,21 @@ class AnnulusInflow:
 
     name: str = "annulus"
     summary: ClassVar[str] = "local momentum at every element (Glauert's mass flux per annulus)"
-    rotor_unknowns: ClassVar[int] = 0
+    unknowns: ClassVar[tuple[str, ...]] = ()
+
+    def induced(self, elements, values: dict, kappa: float):
+        """lambda_i [-] of every element (NaN where its balance did not converge) and the
+        sections there (DiscElements.sections, with the lift_factor F [-]: the loss at the
+        element's own inflow angle, applied on the momentum side) for kappa = 2 / k^2 [-];
+        values (the rotor variables) are not used."""
+        lam_i, ok = self.solve(elements, kappa)
+        sec = elements.sections(lam_i)
+        sec["lift_factor"] = elements.loss_factor(sec["abs_sin_phi"])
+        return np.where(ok, lam_i, np.nan), sec
+
+    def equations(self, mu, lambda_c, values: dict, ct) -> list:
+        """No rotor-level equation: every element closes its own balance."""
+        return []
 
     def solve(self, elements, kappa: float, xtol: float = 1e-12):
         """lambda_i [-] of every element (elements' shape) and whether each converged: the

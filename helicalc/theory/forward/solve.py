@@ -41,13 +41,14 @@ from helicalc.results import output
 from helicalc.rotor import Rotor, stations_of
 from helicalc.theory.descent import UNKNOWN_STATE
 from helicalc.theory.forward.disc import DiscElements, DiscState, disc_loads
-from helicalc.theory.forward.inflow import AnnulusInflow
+from helicalc.theory.forward.inflow import MEAN_INFLOW
 from helicalc.theory.forward.newton import newton
 from helicalc.theory.forward.options import BladeFlap, ForwardOptions, zero_mach_lift_slope
 
 NEWTON_TOLERANCE = 1e-10  # [-] every scaled equation (radians, C_T, force / weight)
 MAX_STEP_ANGLE = math.radians(3.0)  # [rad] largest Newton step of an angle
 MAX_STEP_INFLOW = 0.02  # [-] largest Newton step of lambda_0
+MAX_STEP = {MEAN_INFLOW: MAX_STEP_INFLOW}  # the unknowns' largest Newton steps, MAX_STEP_ANGLE for the others
 DIFFERENCE_STEP = 1e-7  # [rad or -] forward-difference step of every unknown
 
 
@@ -97,7 +98,7 @@ def free_stream_inflow(speed, climb_rate, shaft_angle, tip_speed):
 
 FORWARD_FLIGHT = "forward flight"  # flow state of edgewise flight faster than the hover induced velocity
 
-VARIABLES = ("lambda_0", "beta0", "beta1c", "beta1s", "collective", "theta1c", "theta1s", "shaft_angle")
+VARIABLES = (MEAN_INFLOW, "beta0", "beta1c", "beta1s", "collective", "theta1c", "theta1s", "shaft_angle")
 
 
 @dataclass(frozen=True)
@@ -231,17 +232,7 @@ class ForwardProblem:
         bemt = self.options.bemt
         el = DiscElements(self.rotor, self.blade, self.azimuth, state, self.flap.hinge_ratio, bemt.tip_loss,
                           bemt.root_loss)
-        model = self.options.inflow
-        if isinstance(model, AnnulusInflow):
-            lam_i, ok = model.solve(el, self.kappa)
-            sec = el.sections(lam_i)
-            sec["lift_factor"] = el.loss_factor(sec["abs_sin_phi"])
-            lam_i = np.where(ok, lam_i, np.nan)
-        else:
-            lam_i = model.distribution(el, v["lambda_0"])
-            f = model.lift_factor(el, v["lambda_0"])
-            sec = el.sections(lam_i, lift_factor=f)
-            sec["lift_factor"] = np.broadcast_to(f, el.shape)
+        lam_i, sec = self.options.inflow.induced(el, v, self.kappa)
         loads = disc_loads(el, sec, lam_i, self.flap.hinge_ratio)
         return {"values": v, "mu": mu, "lambda_c": lam_c, "elements": el, "sections": sec,
                 "lambda_i": np.broadcast_to(lam_i, el.shape), "loads": loads}
@@ -254,10 +245,7 @@ class ForwardProblem:
         tip = self.tip_speed[points]
         rho = c.density[points]
         dynamic = rho * rotor.disc_area * tip**2
-        equations = []
-        if self.options.inflow.rotor_unknowns:
-            equations.append(self.options.inflow.momentum_equation(ev["mu"], ev["lambda_c"], v["lambda_0"],
-                                                                   loads.thrust / dynamic))
+        equations = self.options.inflow.equations(ev["mu"], ev["lambda_c"], v, loads.thrust / dynamic)
         inertia = self.flap.inertia * c.omega[points] ** 2
         nu2 = self.flap.nu2
         if self.options.flapping.flaps:
@@ -397,14 +385,14 @@ def _first_guess(problem: ForwardProblem, thrust_guess) -> np.ndarray:
         collective = 6.0 * ct / (sigma * a) * (1.0 / (1.0 + 1.5 * mu**2)) + 1.5 * lam
     gamma = problem.flap.lock_number * c.density / SEA_LEVEL_DENSITY
     beta0, beta1c, beta1s = classical_flapping(collective, lam, mu, gamma)
-    guess = {"lambda_0": lam0, "beta0": beta0, "beta1c": beta1c, "beta1s": beta1s, "collective": collective,
+    guess = {MEAN_INFLOW: lam0, "beta0": beta0, "beta1c": beta1c, "beta1s": beta1s, "collective": collective,
              "theta1s": beta1c, "theta1c": -beta1s, "shaft_angle": shaft}
     return np.stack([guess[name] for name in problem.unknowns], axis=1)
 
 
 def _steps(unknowns):
     step = np.full(len(unknowns), DIFFERENCE_STEP)
-    limit = np.array([MAX_STEP_INFLOW if n == "lambda_0" else MAX_STEP_ANGLE for n in unknowns])
+    limit = np.array([MAX_STEP.get(n, MAX_STEP_ANGLE) for n in unknowns])
     return step, limit
 
 
@@ -436,9 +424,9 @@ def solve_forward(rotor: Rotor, cond: ForwardConditions, collective, theta1c=0.0
     fixed = {"collective": np.broadcast_to(np.asarray(collective, dtype=float), n).copy(),
              "theta1c": np.broadcast_to(np.asarray(theta1c, dtype=float), n).copy(),
              "theta1s": np.broadcast_to(np.asarray(theta1s, dtype=float), n).copy(),
-             "shaft_angle": cond.shaft_angle, "lambda_0": _zeros(n), "beta0": _zeros(n),
+             "shaft_angle": cond.shaft_angle, MEAN_INFLOW: _zeros(n), "beta0": _zeros(n),
              "beta1c": _zeros(n), "beta1s": _zeros(n)}
-    unknowns = (["lambda_0"] if options.inflow.rotor_unknowns else [])
+    unknowns = list(options.inflow.unknowns)
     if options.flapping.flaps:
         unknowns += ["beta0", "beta1c", "beta1s"]
     problem = ForwardProblem(rotor, cond, options, flap, unknowns, fixed)
@@ -464,9 +452,9 @@ def trim_wind_tunnel(rotor: Rotor, cond: ForwardConditions, thrust, theta1c=0.0,
     n = cond.size
     fixed = {"collective": _zeros(n), "theta1c": np.broadcast_to(np.asarray(theta1c, dtype=float), n).copy(),
              "theta1s": np.broadcast_to(np.asarray(theta1s, dtype=float), n).copy(),
-             "shaft_angle": cond.shaft_angle, "lambda_0": _zeros(n), "beta0": _zeros(n),
+             "shaft_angle": cond.shaft_angle, MEAN_INFLOW: _zeros(n), "beta0": _zeros(n),
              "beta1c": _zeros(n), "beta1s": _zeros(n)}
-    unknowns = (["lambda_0"] if options.inflow.rotor_unknowns else [])
+    unknowns = list(options.inflow.unknowns)
     if options.flapping.flaps:
         unknowns += ["beta0", "collective", "theta1c", "theta1s"]
     else:
@@ -543,7 +531,7 @@ def trim_propulsive(rotor: Rotor, cond: ForwardConditions, weight, drag_area, op
             continue
         sub = cond.take(index)
         fixed = {name: _zeros(index.size) for name in VARIABLES}
-        unknowns = (["lambda_0"] if options.inflow.rotor_unknowns else [])
+        unknowns = list(options.inflow.unknowns)
         if options.flapping.flaps:
             unknowns += ["beta0"]
         if axisymmetric:
@@ -570,7 +558,7 @@ def trim_autorotation(rotor: Rotor, cond: ForwardConditions, collective, options
     n = cond.size
     fixed = {name: _zeros(n) for name in VARIABLES}
     fixed["collective"] = np.broadcast_to(np.asarray(collective, dtype=float), n).copy()
-    unknowns = (["lambda_0"] if options.inflow.rotor_unknowns else [])
+    unknowns = list(options.inflow.unknowns)
     if options.flapping.flaps:
         unknowns += ["beta0", "beta1c", "beta1s"]
     unknowns += ["shaft_angle"]
