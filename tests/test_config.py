@@ -434,3 +434,14 @@ def test_config_error_message_is_file_key_message(tmp_path):
     assert str(err) == f"{rotor}: rotor.blades: {err.message}"
     assert ">= 1" in err.message
     assert "\n" not in str(err)
+
+
+def test_an_active_root_loss_needs_a_root_cutout(tmp_path):
+    """solver.root_loss = "prandtl" on a blade from the hub is refused, naming the key; "none"
+    (F = 1) needs no cutout."""
+    path = _write(tmp_path / "r.toml", _SMALL_ROTOR.format(extra="") + '[solver]\nroot_loss = "prandtl"\n')
+    with pytest.raises(ConfigError) as info:
+        load_case(path)
+    assert info.value.key == "solver.root_loss" and '"prandtl" needs rotor.root_cutout_m > 0' in str(info.value)
+    path = _write(tmp_path / "s.toml", _SMALL_ROTOR.format(extra="") + '[solver]\nroot_loss = "none"\n')
+    assert load_case(path).options.root_loss.name == "none"
