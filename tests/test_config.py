@@ -448,3 +448,14 @@ def test_a_base_collective_is_converted_once(collective_deg):
     swept = helicalc.solve(helicalc.load("default"), collective_deg=[collective_deg])
     assert np.array_equal(base.thrust_n, swept.thrust_n)
     assert base.rows()[0]["collective_deg"] == collective_deg
+
+
+def test_an_active_root_loss_needs_a_root_cutout(tmp_path):
+    """solver.root_loss = "prandtl" on a blade from the hub is refused, naming the key; "none"
+    (F = 1) needs no cutout."""
+    path = _write(tmp_path / "r.toml", _SMALL_ROTOR.format(extra="") + '[solver]\nroot_loss = "prandtl"\n')
+    with pytest.raises(ConfigError) as info:
+        load_study(path)
+    assert info.value.key == "solver.root_loss" and '"prandtl" needs rotor.root_cutout_m > 0' in str(info.value)
+    path = _write(tmp_path / "s.toml", _SMALL_ROTOR.format(extra="") + '[solver]\nroot_loss = "none"\n')
+    assert load_study(path).options.root_loss.name == "none"
