@@ -29,42 +29,34 @@ for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import typer  # noqa: E402
 
-from helicalc.commands.batch import (  # noqa: E402
-    BatchOptions,
-    FailFastOpt,
-    JobsOpt,
-    JunitOpt,
-    MarkdownOpt,
-    RequireOpt,
-    RotorsArg,
-    gate_keys,
-    refuse_in_batch,
-    run_batch_command,
-    single,
-)
+from helicalc.commands.batch import gate_keys, refuse_in_batch, run_batch_command  # noqa: E402
 from helicalc.commands.common import (  # noqa: E402
-    AltitudeOpt,
-    CollectiveOpt,
-    CsvOpt,
-    FlightOpt,
-    IsaOffsetOpt,
-    JsonOpt,
     Progress,
-    RpmOpt,
-    StationsOpt,
-    SwirlOpt,
-    TipLossOpt,
     check_grid_size,
     flight_summary,
     handles_input_errors,
     header,
     load,
     method_summary,
-    overrides,
-    parse_range,
     report_unconverged,
     screenful,
     warn_all,
+)
+from helicalc.commands.options import (  # noqa: E402
+    ALTITUDE,
+    BATCH,
+    COLLECTIVE,
+    FLIGHT,
+    ISA_OFFSET,
+    OUTPUT,
+    RANGE,
+    ROTORS,
+    RPM,
+    SOLVER,
+    SPANWISE,
+    VERSION,
+    VZ,
+    command,
 )
 
 app = typer.Typer(
@@ -86,9 +78,8 @@ def _version(value: bool):
 
 
 @app.callback()
-def _main(
-    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version and exit."),
-):
+@command(VERSION.variant(settings=dict(callback=_version, is_eager=True)))
+def _main(options):
     """Helicopter rotor performance calculator."""
 
 
@@ -146,101 +137,55 @@ def axial_table_columns(conditions) -> list:
             + [c for c in render.TOTALS if c.key in SWEEP_TABLE_TOTALS])
 
 
-def _point_command(name: str, title: str, rotors, flight, options: tuple, spanwise: bool, json_out: bool,
-                   csv_out: str | None, batch: BatchOptions) -> None:
-    """hover and climb: one rotor (its quantity table), or a batch. options: collective, vz,
-    rpm, altitude, isa_offset, stations, tip_loss, swirl as given (common.load's order)."""
-    if not batch.wanted(rotors):
-        _single_point(load(single(rotors), flight, *options), title, json_out, csv_out, spanwise)
+def _point_command(name: str, title: str, options, overrides: dict) -> None:
+    """hover and climb: one rotor (its quantity table), or a batch; overrides: helicalc.load's."""
+    batch = options.batch
+    if not batch.wanted(options.rotors):
+        _single_point(load(options.rotor, options.flight, **overrides), title, options.json_out, options.csv_out,
+                      options.spanwise)
         return
     from functools import partial
 
     from helicalc.api import runs
 
-    refuse_in_batch("--spanwise", spanwise)
+    refuse_in_batch(SPANWISE.flag, options.spanwise)
     conditions = ["collective_deg"] + (["climb_rate_m_s"] if name == "climb" else [])
-    run_batch_command(name, rotors, partial(runs.axial_point, flight=flight, overrides=overrides(*options)), batch,
-                      json_out, csv_out, axial_table_columns(conditions), gate_keys(axial_columns()))
+    run_batch_command(name, options.rotors, partial(runs.axial_point, flight=options.flight, overrides=overrides),
+                      batch, options.json_out, options.csv_out, axial_table_columns(conditions),
+                      gate_keys(axial_columns()))
+
+
+POINT_OPTIONS = (FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *SOLVER, SPANWISE, *OUTPUT, *BATCH)
 
 
 @app.command()
 @handles_input_errors
-def hover(
-    rotors: list[Path] | None = RotorsArg,
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    spanwise: bool = typer.Option(False, "--spanwise", help="Add the spanwise distribution."),
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, *POINT_OPTIONS)
+def hover(options):
     """Hover performance (climb rate 0) of a rotor at its flight condition (several rotors: a batch)."""
-    _point_command("hover", "hover", rotors, flight, (collective, 0.0, rpm, altitude, isa_offset, stations, tip_loss,
-                                                      swirl), spanwise, json_out, csv_out,
-                   BatchOptions(jobs, fail_fast, require, junit, markdown))
+    _point_command("hover", "hover", options, options.overrides(climb_rate_m_s=0.0))
 
 
 @app.command()
 @handles_input_errors
-def climb(
-    rotors: list[Path] | None = RotorsArg,
-    vz: float | None = typer.Option(None, "--vz", help="Climb rate V_z [m/s], positive up (default: the file's)."),
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    spanwise: bool = typer.Option(False, "--spanwise", help="Add the spanwise distribution."),
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, VZ, *POINT_OPTIONS)
+def climb(options):
     """Axial flight at a climb rate (negative: descent; several rotors: a batch)."""
-    _point_command("climb", "axial flight", rotors, flight, (collective, vz, rpm, altitude, isa_offset, stations,
-                                                             tip_loss, swirl), spanwise, json_out, csv_out,
-                   BatchOptions(jobs, fail_fast, require, junit, markdown))
+    _point_command("climb", "axial flight", options, options.overrides())
 
 
 # ----------------------------------------------------------------------------- sweeps
 
+SWEPT = (VZ.variant(help="Climb rates [m/s]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         COLLECTIVE.variant(help="Collectives [deg]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         RPM.variant(help="Rotor speeds [rpm]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         ALTITUDE.variant(help="Altitudes [m]: a:b[:step] or a value.", annotation=str | None, role=RANGE))
+
+
 @app.command()
 @handles_input_errors
-def sweep(
-    rotors: list[Path] | None = RotorsArg,
-    vz: str | None = typer.Option(None, "--vz", help="Climb rates [m/s]: a:b[:step] or a value."),
-    collective: str | None = typer.Option(None, "--collective", help="Collectives [deg]: a:b[:step] or a value."),
-    rpm: str | None = typer.Option(None, "--rpm", help="Rotor speeds [rpm]: a:b[:step] or a value."),
-    altitude: str | None = typer.Option(None, "--altitude", help="Altitudes [m]: a:b[:step] or a value."),
-    flight: Path | None = FlightOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, *SWEPT, FLIGHT, ISA_OFFSET, *SOLVER, *OUTPUT, *BATCH)
+def sweep(options):
     """Sweep climb rate, collective, rotor speed and altitude; several ranges give their grid.
 
     Solved and written block by block (memory does not grow with the number of points).
@@ -253,22 +198,21 @@ def sweep(
     from helicalc import render
     from helicalc.api import runs, solve_blocks
 
-    axes = {}
-    for key, text, name in (("collective_deg", collective, "--collective"), ("climb_rate_m_s", vz, "--vz"),
-                            ("rpm", rpm, "--rpm"), ("altitude_m", altitude, "--altitude")):
-        if text is not None:
-            axes[key] = parse_range(text, name)
+    given = options.keyed("collective", "vz", "rpm", "altitude")
+    axes = {key: values for key, values in given.items() if values is not None}
     if not axes:
-        raise typer.BadParameter("give at least one of --vz, --collective, --rpm, --altitude", param_hint="sweep")
+        names = ", ".join(options.name(p) for p in ("vz", "collective", "rpm", "altitude"))
+        raise typer.BadParameter(f"give at least one of {names}", param_hint="sweep")
     total = check_grid_size(axes)
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
-        work = partial(runs.sweep, axes=axes, block_points=SWEEP_BLOCK_POINTS, flight=flight,
-                       overrides=overrides(isa_offset=isa_offset, stations=stations, tip_loss=tip_loss, swirl=swirl))
-        run_batch_command("sweep", rotors, work, batch, json_out, csv_out, axial_table_columns(axes),
+    batch = options.batch
+    json_out, csv_out = options.json_out, options.csv_out
+    if batch.wanted(options.rotors):
+        work = partial(runs.sweep, axes=axes, block_points=SWEEP_BLOCK_POINTS, flight=options.flight,
+                       overrides=options.overrides())
+        run_batch_command("sweep", options.rotors, work, batch, json_out, csv_out, axial_table_columns(axes),
                           gate_keys(axial_columns()))
         return
-    study = load(single(rotors), flight, isa_offset=isa_offset, stations=stations, tip_loss=tip_loss, swirl=swirl)
+    study = load(options.rotor, options.flight, **options.overrides())
     table = not json_out and csv_out != "-"
     summary_only = table and csv_out is not None and total > screenful()
     summary = runs.SweepSummary(axes)
@@ -320,7 +264,8 @@ CONFIG_COLUMNS_KEYS = ("name", "rotor", "blades", "radius_m", "airfoil", "file")
 
 @app.command("configs")
 @handles_input_errors
-def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def configs(options):
     """List the bundled rotor files: each name works wherever a rotor file is accepted."""
     from helicalc import render
     from helicalc.api import bundled_configs
@@ -332,7 +277,7 @@ def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
         airfoil = section.airfoil if isinstance(section.airfoil, str) else section.airfoil.model
         rows.append({"name": name, "rotor": section.name, "blades": section.blades,
                      "radius_m": section.radius_m, "airfoil": airfoil, "file": str(path)})
-    if render.emit(rows, rows, list(CONFIG_COLUMNS_KEYS), json_out, csv_out):
+    if render.emit(rows, rows, list(CONFIG_COLUMNS_KEYS), options.json_out, options.csv_out):
         columns = [render.Column("name", "name", "", ""), render.Column("rotor", "rotor", "", ""),
                    render.Column("blades", "blades", "", ""), render.Column("radius_m", "radius", "m", ".4g"),
                    render.Column("airfoil", "airfoil", "", "")]
@@ -341,13 +286,14 @@ def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
 
 @app.command("models")
 @handles_input_errors
-def models_command(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def models_command(options):
     """List the model choices (helicalc.models): each kind, its names, its default."""
     from helicalc import models, render
 
     rows = models.describe()
     keys = ["kind", "name", "default", "summary"]
-    if render.emit(rows, rows, keys, json_out, csv_out):
+    if render.emit(rows, rows, keys, options.json_out, options.csv_out):
         shown = [dict(r, default="default" if r["default"] else "") for r in rows]
         columns = [render.Column("kind", "kind", "", ""), render.Column("name", "name", "", ""),
                    render.Column("default", "", "", ""), render.Column("summary", "model", "", "")]

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import sys
 from contextlib import closing
-from dataclasses import dataclass
 from pathlib import Path
 
 import typer
@@ -34,49 +33,12 @@ from helicalc.commands.common import (
     EXIT_GATE_FAILED,
     EXIT_NO_SOLUTION,
     EXIT_NOT_CONVERGED,
-    bad_value,
-    check_option,
     error,
     input_error_text,
     summarised_instead_of_table,
     worst_exit,
 )
-
-RotorsArg = typer.Argument(
-    None, help="Rotor TOML files, or names of bundled rotors (helicalc configs); several give a batch "
-               "(shell globs work); default: the bundled generic light-helicopter rotor.",
-    show_default=False, readable=False, metavar="ROTOR")
-JobsOpt = typer.Option(None, "--jobs", help="Worker processes of a batch (default: the machine's cores; "
-                                            "1: in this process).", show_default=False)
-FailFastOpt = typer.Option(False, "--fail-fast", help="Stop a batch at the first rotor that fails.")
-RequireOpt = typer.Option(None, "--require", metavar="'KEY OP NUMBER'",
-                          help="A requirement on every record, e.g. 'figure_of_merit >= 0.70' (repeatable; "
-                               "OP: < <= > >= == !=); exit 6 when a record fails it.")
-JunitOpt = typer.Option(None, "--junit", metavar="FILE", help="Write a JUnit XML report (a test case per "
-                                                              "rotor and gate) to FILE.")
-MarkdownOpt = typer.Option(None, "--markdown", metavar="FILE", help="Write a Markdown summary table to FILE.")
-
-
-@dataclass(frozen=True)
-class BatchOptions:
-    """The batch options of a rotor command as given (None, False or empty: not given)."""
-
-    jobs: int | None = None
-    fail_fast: bool = False
-    require: tuple | list | None = ()
-    junit: str | None = None
-    markdown: str | None = None
-    fail_on_warning: bool = False
-
-    def __post_init__(self):
-        object.__setattr__(self, "require", tuple(self.require or ()))
-
-    def wanted(self, rotors) -> bool:
-        """The batch form: several rotors, or any batch option (then one rotor too, so that a
-        script reads the same columns whatever its glob matched)."""
-        return (len(rotors or ()) > 1 or self.jobs is not None or self.fail_fast or bool(self.require)
-                or self.junit is not None or self.markdown is not None or self.fail_on_warning)
-
+from helicalc.commands.options import JOBS, JUNIT, MARKDOWN, REQUIRE, BatchOptions, bad_value, check_option
 
 def single(rotors) -> Path | None:
     """The one rotor of a command that is not a batch (None: the bundled default)."""
@@ -108,9 +70,9 @@ def parse_gates(texts, allowed: list[str]):
         try:
             parsed.append(parse_gate(text, allowed))
         except GateSyntaxError as exc:
-            raise typer.BadParameter(str(exc), param_hint="--require") from None
+            raise typer.BadParameter(str(exc), param_hint=REQUIRE.flag) from None
         except GateValueError as exc:
-            raise bad_value("--require", str(exc)) from None
+            raise bad_value(REQUIRE.flag, str(exc)) from None
     return parsed
 
 
@@ -167,8 +129,8 @@ def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out:
     from helicalc.batch import run_batch
 
     gates = parse_gates(batch.require, allowed_keys)
-    check_option(batch.jobs, "--jobs", ge=1)
-    junit, markdown = _report_target(batch.junit, "--junit"), _report_target(batch.markdown, "--markdown")
+    check_option(batch.jobs, JOBS.flag, ge=1)
+    junit, markdown = _report_target(batch.junit, JUNIT.flag), _report_target(batch.markdown, MARKDOWN.flag)
     sources = [str(r) for r in rotors] if rotors else [None]
     runs, verdicts = [], []
     try:

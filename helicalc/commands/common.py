@@ -7,7 +7,7 @@ The exit codes and the rules of the command line (the README's exit-code paragra
   a:b[:step] with step > 0, end >= start and at most MAX_GRID_POINTS points, not one of the
   option's names). One line on stderr naming the option.
 - 1, bad input: a value that reads as its type but is not allowed (not finite, outside its
-  limits: check_option, or the files' limits in helicalc.config), a file that cannot be
+  limits: options.check_option, or the files' limits in helicalc.config), a file that cannot be
   read or used, output that cannot be written (a full disk, a closed stdout). One line on
   stderr naming the file or the option, the limits and the value.
 - 6, a gate failed: a record breaks a --require gate (or `check --fail-on warning` finds a
@@ -27,6 +27,8 @@ import math
 import sys
 
 import typer
+
+from helicalc.commands.options import CSV, JSON, option_name
 
 EXIT_BAD_INPUT = 1  # bad input: one line on stderr naming the file (or option), the key and what is allowed
 EXIT_USAGE = 2  # usage error (typer raises it; named here for the list)
@@ -61,7 +63,8 @@ def handles_input_errors(fn):
         from helicalc.render import OutputError
 
         if kwargs.get("json_out") and kwargs.get("csv_out") == "-":
-            raise typer.BadParameter("--json and --csv - both write to stdout: choose one", param_hint="--csv")
+            raise typer.BadParameter(f"{JSON.flag} and {CSV.flag} - both write to stdout: choose one",
+                                     param_hint=CSV.flag)
         try:
             return fn(*args, **kwargs)
         except (ConfigError, PolarFileError, OutputError) as exc:
@@ -87,152 +90,15 @@ def worst_exit(codes) -> int:
     return next((code for code in EXIT_SEVERITY if code in codes), 0)
 
 
-# ----------------------------------------------------------------------------- shared options
-
-OPTION_NAMES = {
-    "collective_deg": "--collective", "climb_rate_m_s": "--vz", "altitude_m": "--altitude",
-    "isa_offset_c": "--isa-offset", "rpm": "--rpm", "stations": "--stations", "tip_loss": "--tip-loss",
-    "swirl": "--swirl", "weight_kg": "--weight-kg", "download_fraction": "--download",
-    "speed_m_s": "--speed", "shaft_angle_deg": "--shaft-angle", "cyclic_lon_deg": "--cyclic-lon",
-    "cyclic_lat_deg": "--cyclic-lat", "thrust_n": "--thrust", "forward_inflow": "--inflow",
-    "flapping": "--flapping", "azimuths": "--azimuths", "trim": "--trim",
-}
-"""The command-line option of each override and grid key (error messages name the option)."""
-
-
-def option_name(key: str | None) -> str | None:
-    """The option that gives an override or grid key (the key itself if none does)."""
-    return OPTION_NAMES.get(key, key) if key else key
-
-
-def _choice_of(kind: str):
-    """A typer callback accepting only the registry's names of a kind of model (usage error); the
-    registry is read when a value is given, not when the command line is built."""
-
-    def check(value):
-        if value is None:
-            return value
-        from helicalc import models
-
-        names = models.choices(kind)
-        if value not in names:
-            raise typer.BadParameter(f"must be one of {', '.join(names)} (got {value!r})")
-        return value
-
-    return check
-
-
-def _tip_loss_help() -> str:
-    from helicalc import models
-
-    return f"Tip loss model: {' or '.join(models.choices('tip_loss'))}."
-
-
-RotorArg = typer.Argument(None, help="Rotor TOML file, or the name of a bundled rotor (helicalc configs); "
-                          "default: the bundled generic light-helicopter rotor.",
-                          show_default=False, readable=False)
-FlightOpt = typer.Option(None, "--flight", help="Flight TOML file overriding the rotor file's [flight].",
-                         readable=False)
-CollectiveOpt = typer.Option(None, "--collective", help="Collective pitch theta_75 [deg].")
-RpmOpt = typer.Option(None, "--rpm", help="Rotor speed [rpm].")
-AltitudeOpt = typer.Option(None, "--altitude", help="Pressure altitude [m] (ISA).")
-IsaOffsetOpt = typer.Option(None, "--isa-offset", help="ISA temperature offset [K], e.g. 20 for ISA+20.")
-StationsOpt = typer.Option(None, "--stations", help="Blade stations (equal annuli).")
-TipLossOpt = typer.Option(None, "--tip-loss", help=_tip_loss_help(), callback=_choice_of("tip_loss"))
-SwirlOpt = typer.Option(None, "--swirl/--no-swirl", help="Include swirl (rotational induced velocity).", show_default=False)
-JsonOpt = typer.Option(False, "--json", help="Write JSON to stdout instead of a table.")
-CsvOpt = typer.Option(None, "--csv", help="Write CSV to PATH ('-' for stdout).", metavar="PATH")
-
-
-def overrides(collective=None, vz=None, rpm=None, altitude=None, isa_offset=None, stations=None,
-              tip_loss=None, swirl=None) -> dict:
-    """The command line's options (None: not given) as helicalc.load's override keywords."""
-    return dict(collective_deg=collective, climb_rate_m_s=vz, altitude_m=altitude, isa_offset_c=isa_offset,
-                rpm=rpm, stations=stations, tip_loss=tip_loss, swirl=swirl)
-
-
-def load(rotor, flight, collective=None, vz=None, rpm=None, altitude=None, isa_offset=None,
-         stations=None, tip_loss=None, swirl=None, **more):
-    """helicalc.load with the command line's options (None: not given; more: other override
-    keys of helicalc.load); warnings to stderr."""
+def load(rotor, flight, **overrides):
+    """helicalc.load of the rotor (None: the bundled default) and flight file with the
+    command line's overrides (CommandOptions.overrides: None is not given); warnings to stderr."""
     from helicalc.api import load as load_study
 
-    study = load_study(None if rotor is None else str(rotor), flight,
-                       **overrides(collective, vz, rpm, altitude, isa_offset, stations, tip_loss, swirl), **more)
+    study = load_study(None if rotor is None else str(rotor), flight, **overrides)
     for note in study.warnings:
         warn(note)
     return study
-
-
-def bad_value(option: str, message: str) -> Exception:
-    """The exception for a command-line value that reads as its type but is not allowed: bad
-    input (exit 1), one line "command line: OPTION: MESSAGE" (handles_input_errors). Raise it."""
-    from helicalc.config import ConfigError
-
-    return ConfigError(None, option, message)
-
-
-def _limits_text(gt, ge, lt, le) -> str:
-    words = [f"{sign} {float(bound)!r}" for sign, bound in ((">", gt), (">=", ge), ("<", lt), ("<=", le))
-             if bound is not None]
-    return " and ".join(words)
-
-
-def check_option(value, option: str, *, gt=None, ge=None, lt=None, le=None):
-    """value (a number, a list of numbers, or None for not given) against the option's
-    limits: a number that is not finite or lies outside them is bad input (bad_value, exit 1)
-    naming the option, the limits and the value, in the words of the files' limits
-    ("must be > 0 (got 0.0)"). Returns value. The one check of every command-line number
-    that has no key in the files (those are checked by helicalc.config, with the same words)."""
-    if value is None:
-        return value
-    for x in value if isinstance(value, (list, tuple)) else (value,):
-        if not math.isfinite(x):
-            raise bad_value(option, f"must be a finite number (got {x!r})")
-        if ((gt is not None and not x > gt) or (ge is not None and not x >= ge)
-                or (lt is not None and not x < lt) or (le is not None and not x <= le)):
-            raise bad_value(option, f"must be {_limits_text(gt, ge, lt, le)} (got {x!r})")
-    return value
-
-
-def check_limits(**values) -> None:
-    """Command-line values of keys the files also have (the grid keys, weight_kg,
-    download_fraction; a number or a list, None for not given) against the files' limits
-    (helicalc.config.schema.PerformanceGrid), for the commands that do not pass them to
-    helicalc.api: bad input naming the option, in the same words."""
-    from pydantic import ValidationError
-
-    from helicalc.config import first_error
-    from helicalc.config.schema import PerformanceGrid
-
-    given = {key: [float(x) for x in (v if isinstance(v, (list, tuple)) else [v])]
-             for key, v in values.items() if v is not None}
-    try:
-        PerformanceGrid.model_validate(given)
-    except ValidationError as exc:
-        key, message = first_error(exc, PerformanceGrid)
-        raise bad_value(option_name(key.split("[")[0]), message) from None
-
-
-def parse_range(text: str, name: str) -> list[float]:
-    """'a:b[:step]' (inclusive, default step 1) or a single value (helicalc.config.parse_range).
-    Text that is not a range (not numbers, more parts, step <= 0, end below start, too many
-    points) is a usage error naming the option; numbers that are not finite are bad input,
-    as they are in every option that takes one number (check_option)."""
-    from helicalc.config.schema import RangeSyntaxError
-    from helicalc.config.schema import parse_range as parse
-
-    parts = text.split(":")
-    try:
-        numbers = [float(p) for p in parts]
-    except ValueError:
-        numbers = None
-    if numbers is not None and len(numbers) <= 3:
-        check_option(numbers, name)
-    try:
-        return parse(text)
-    except RangeSyntaxError as exc:
-        raise typer.BadParameter(str(exc), param_hint=name) from None
 
 
 def check_grid_size(axes: dict, what: str = "sweep") -> int:

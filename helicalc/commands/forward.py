@@ -15,56 +15,50 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.batch import (
-    BatchOptions,
-    FailFastOpt,
-    JobsOpt,
-    JunitOpt,
-    MarkdownOpt,
-    RequireOpt,
-    RotorsArg,
-    gate_keys,
-    run_batch_command,
-    single,
-)
+from helicalc.commands.batch import gate_keys, run_batch_command
 from helicalc.commands.common import (
     EXIT_NO_EXTRA,
     FORWARD_PROGRESS_MIN_POINTS,
     PLOT_INSTALL_HINT,
-    CollectiveOpt,
-    CsvOpt,
-    FlightOpt,
-    IsaOffsetOpt,
-    JsonOpt,
     Progress,
-    RotorArg,
-    RpmOpt,
-    StationsOpt,
-    TipLossOpt,
-    _choice_of,
     error,
     handles_input_errors,
     header,
     load,
-    parse_range,
     summarised_instead_of_table,
+)
+from helicalc.commands.options import (
+    ALTITUDE,
+    BATCH,
+    CLIMB_RATE,
+    COLLECTIVE,
+    CYCLIC_LAT,
+    CYCLIC_LON,
+    FLIGHT,
+    FORWARD_MODELS,
+    ISA_OFFSET,
+    OUTPUT,
+    PLOT,
+    RANGE,
+    ROTOR,
+    ROTORS,
+    RPM,
+    SHAFT_ANGLE,
+    SPEED,
+    STATIONS,
+    THRUST,
+    TIP_LOSS,
+    TRIM,
+    VALUE,
+    WEIGHT,
+    command,
 )
 from helicalc.commands.performance import _finish, _message
 
 forward_app = typer.Typer()
 
-SpeedOpt = typer.Option(None, "--speed", help="Flight speed V [m/s]: a value or a:b[:step].")
-ShaftOpt = typer.Option(None, "--shaft-angle",
-                        help="Shaft angle alpha_s [deg]: forward tilt from the vertical, positive nose down; "
-                             "a value or a:b[:step].")
-InflowOpt = typer.Option(None, "--inflow", help="Forward-flight inflow model: uniform, linear or annulus.",
-                         callback=_choice_of("forward_inflow"))
-FlappingOpt = typer.Option(None, "--flapping", help="Flapping: hinged or none (a rigid, non-flapping blade).",
-                           callback=_choice_of("flapping"))
-AzimuthsOpt = typer.Option(None, "--azimuths", help="Azimuth stations.")
-CyclicLonOpt = typer.Option(None, "--cyclic-lon", help="Longitudinal cyclic theta1s [deg].")
-CyclicLatOpt = typer.Option(None, "--cyclic-lat", help="Lateral cyclic theta1c [deg].")
-AltitudeOpt = typer.Option(None, "--altitude", help="Pressure altitude [m] (ISA).")
+CONTROL_ALTITUDE = ALTITUDE.variant(role=VALUE)  # a condition of the forward solve, not of the study
+ROTOR_SPEED = (FLIGHT, RPM, ISA_OFFSET, STATIONS, TIP_LOSS)
 
 FORWARD_TABLE_KEYS = ("speed_m_s", "advance_ratio", "shaft_angle_deg", "collective_deg", "cyclic_lon_deg",
                       "cyclic_lat_deg", "beta0_deg", "beta1c_deg", "beta1s_deg", "thrust_n", "h_force_n",
@@ -89,19 +83,6 @@ def _columns(keys):
              "power_required_w": Column("power_required_w", "power required", "W", ".5g"),
              "trimmed": Column("trimmed", "trimmed", "", "")}
     return [known.get(k) or extra[k] for k in keys]
-
-
-def _overrides(rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths) -> dict:
-    """The forward commands' options as helicalc.load's override keywords."""
-    from helicalc.commands.common import overrides
-
-    return dict(overrides(None, None, rpm, None, isa_offset, stations, tip_loss, None), forward_inflow=inflow,
-                flapping=flapping, azimuths=azimuths)
-
-
-def _study(rotor, flight, rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths):
-    return load(rotor, flight, rpm=rpm, isa_offset=isa_offset, stations=stations, tip_loss=tip_loss,
-                forward_inflow=inflow, flapping=flapping, azimuths=azimuths)
 
 
 def _batch(name, rotors, work, batch, json_out, csv_out, table_keys) -> None:
@@ -129,6 +110,12 @@ def _grid_size(grid: dict) -> int:
     return size
 
 
+def _check_wind_tunnel(options) -> None:
+    """A usage error for --trim wind-tunnel without its thrust target."""
+    if options.trim == "wind-tunnel" and options.thrust is None:
+        raise typer.BadParameter("--trim wind-tunnel needs --thrust N", param_hint=options.name("thrust"))
+
+
 def _title(study, what):
     f = study.forward
     return f"{header(study)}: {what} ({f.inflow.name} inflow, flapping {f.flapping.name}, {f.azimuths} azimuths)"
@@ -136,35 +123,11 @@ def _title(study, what):
 
 @forward_app.command()
 @handles_input_errors
-def forward(
-    rotors: list[Path] | None = RotorsArg,
-    speed: str | None = SpeedOpt,
-    shaft_angle: str | None = ShaftOpt,
-    collective: str | None = typer.Option(None, "--collective", help="Collective theta_75 [deg]: a value or "
-                                          "a:b[:step] (not with --trim wind-tunnel)."),
-    cyclic_lon: float | None = CyclicLonOpt,
-    cyclic_lat: float | None = CyclicLatOpt,
-    trim: str = typer.Option("none", "--trim", help="none: the controls given; wind-tunnel: collective and "
-                             "cyclic for --thrust with zero first-harmonic flapping (hinged) or the collective "
-                             "alone (flapping none)."),
-    thrust: float | None = typer.Option(None, "--thrust", help="Thrust target [N] of --trim wind-tunnel."),
-    inflow: str | None = InflowOpt,
-    flapping: str | None = FlappingOpt,
-    azimuths: int | None = AzimuthsOpt,
-    altitude: float | None = AltitudeOpt,
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, SPEED, SHAFT_ANGLE,
+         COLLECTIVE.variant(help="Collective theta_75 [deg]: a value or a:b[:step] (not with --trim wind-tunnel).",
+                            annotation=str | None, role=RANGE),
+         CYCLIC_LON, CYCLIC_LAT, TRIM, THRUST, *FORWARD_MODELS, CONTROL_ALTITUDE, *ROTOR_SPEED, *OUTPUT, *BATCH)
+def forward(options):
     """The rotor in forward flight: inflow, flapping, forces and power, one row per point.
 
     Speed, shaft angle and collective take a value or a range a:b[:step] (a grid,
@@ -173,27 +136,24 @@ def forward(
     from helicalc.api.forward import TRIM_CHOICES
     from helicalc.api.forward import forward as solve_forward
 
+    trim = options.trim
     if trim not in TRIM_CHOICES:
-        raise typer.BadParameter(f"must be one of {', '.join(TRIM_CHOICES)} (got {trim!r})", param_hint="--trim")
-    if trim == "wind-tunnel" and thrust is None:
-        raise typer.BadParameter("--trim wind-tunnel needs --thrust N", param_hint="--thrust")
-    if trim == "wind-tunnel" and collective is not None:
+        raise typer.BadParameter(f"must be one of {', '.join(TRIM_CHOICES)} (got {trim!r})",
+                                 param_hint=options.name("trim"))
+    _check_wind_tunnel(options)
+    if trim == "wind-tunnel" and options.collective is not None:
         raise typer.BadParameter("--trim wind-tunnel finds the collective: leave out --collective",
-                                 param_hint="--collective")
-    grid = dict(speed_m_s=parse_range(speed, "--speed") if speed is not None else None,
-                shaft_angle_deg=parse_range(shaft_angle, "--shaft-angle") if shaft_angle is not None else None,
-                collective_deg=parse_range(collective, "--collective") if collective is not None else None,
-                cyclic_lon_deg=cyclic_lon, cyclic_lat_deg=cyclic_lat, altitude_m=altitude, trim=trim,
-                thrust_n=thrust)
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
+                                 param_hint=options.name("collective"))
+    grid = options.keyed("speed", "shaft_angle", "collective", "cyclic_lon", "cyclic_lat", "altitude", "trim",
+                         "thrust")
+    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
+    if batch.wanted(options.rotors):
         from helicalc.api import runs
 
-        work = partial(runs.forward, **grid, flight=flight,
-                       overrides=_overrides(rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths))
-        _batch("forward", rotors, work, batch, json_out, csv_out, FORWARD_TABLE_KEYS)
+        work = partial(runs.forward, **grid, flight=options.flight, overrides=options.overrides())
+        _batch("forward", options.rotors, work, batch, json_out, csv_out, FORWARD_TABLE_KEYS)
         return
-    study = _study(single(rotors), flight, rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths)
+    study = load(options.rotor, options.flight, **options.overrides())
     with Progress(_grid_size(grid), FORWARD_PROGRESS_MIN_POINTS) as progress:
         result = solve_forward(study, **grid, progress=progress)
     _emit(result.rows, result.keys, _columns(FORWARD_TABLE_KEYS), _title(study, "forward flight"), json_out,
@@ -203,29 +163,12 @@ def forward(
 
 @forward_app.command("power-curve")
 @handles_input_errors
-def power_curve(
-    rotors: list[Path] | None = RotorsArg,
-    speed: str = typer.Option("0:80:5", "--speed", help="Flight speeds V [m/s]: a value or a:b[:step]."),
-    weight_kg: float | None = typer.Option(None, "--weight-kg", help="Gross weight [kg] (default: "
-                                           "[helicopter] mass_kg)."),
-    altitude: float | None = AltitudeOpt,
-    vz: float | None = typer.Option(None, "--climb-rate", help="Climb rate [m/s], positive up."),
-    inflow: str | None = InflowOpt,
-    flapping: str | None = FlappingOpt,
-    azimuths: int | None = AzimuthsOpt,
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, SPEED.variant(help="Flight speeds V [m/s]: a value or a:b[:step].", annotation=str,
+                               default="0:80:5"),
+         WEIGHT.variant(help="Gross weight [kg] (default: [helicopter] mass_kg).", annotation=float | None,
+                        default=None, role=VALUE, settings={}),
+         CONTROL_ALTITUDE, CLIMB_RATE, *FORWARD_MODELS, *ROTOR_SPEED, *OUTPUT, *BATCH)
+def power_curve(options):
     """Power required of the trimmed helicopter against speed, and its characteristic speeds.
 
     Needs a [helicopter] table (mass_kg, flat_plate_area_m2); with [tail_rotor] and
@@ -235,17 +178,17 @@ def power_curve(
     from helicalc import render
     from helicalc.api.forward import power_curve as solve_curve
 
-    speeds = parse_range(speed, "--speed")
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
+    speeds = options.parsed("speed")
+    weight_kg, altitude, vz = options.weight_kg, options.altitude, options.vz
+    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
+    if batch.wanted(options.rotors):
         from helicalc.api import runs
 
         work = partial(runs.power_curve, speed_m_s=speeds, weight_kg=weight_kg, altitude_m=altitude,
-                       climb_rate_m_s=vz, flight=flight,
-                       overrides=_overrides(rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths))
-        _batch("power-curve", rotors, work, batch, json_out, csv_out, CURVE_TABLE_KEYS)
+                       climb_rate_m_s=vz, flight=options.flight, overrides=options.overrides())
+        _batch("power-curve", options.rotors, work, batch, json_out, csv_out, CURVE_TABLE_KEYS)
         return
-    study = _study(single(rotors), flight, rpm, isa_offset, stations, tip_loss, inflow, flapping, azimuths)
+    study = load(options.rotor, options.flight, **options.overrides())
     with Progress(len(speeds), FORWARD_PROGRESS_MIN_POINTS) as progress:
         result, summary = solve_curve(study, speeds, weight_kg, altitude, vz, progress=progress)
     if json_out:
@@ -261,31 +204,18 @@ def power_curve(
 
 @forward_app.command()
 @handles_input_errors
-def disc(
-    rotor: Path | None = RotorArg,
-    speed: str = typer.Option(..., "--speed", help="Flight speed V [m/s] (a value or a short range)."),
-    trim: str = typer.Option("helicopter", "--trim", help="helicopter: the propulsive trim of [helicopter]; "
-                             "wind-tunnel: --thrust; none: the controls given."),
-    thrust: float | None = typer.Option(None, "--thrust", help="Thrust target [N] of --trim wind-tunnel."),
-    weight_kg: float | None = typer.Option(None, "--weight-kg", help="Gross weight [kg] of --trim helicopter."),
-    shaft_angle: float | None = typer.Option(None, "--shaft-angle", help="Shaft angle [deg] (--trim none, "
-                                             "wind-tunnel)."),
-    collective: float | None = CollectiveOpt,
-    cyclic_lon: float | None = CyclicLonOpt,
-    cyclic_lat: float | None = CyclicLatOpt,
-    altitude: float | None = AltitudeOpt,
-    inflow: str | None = InflowOpt,
-    flapping: str | None = FlappingOpt,
-    azimuths: int | None = AzimuthsOpt,
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    plot: Path | None = typer.Option(None, "--plot", help="Draw the map as a polar contour plot to FILE.png "
-                                     "(needs the plot extra)."),
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(ROTOR, SPEED.variant(help="Flight speed V [m/s] (a value or a short range).", annotation=str, default=...),
+         TRIM.variant(help="helicopter: the propulsive trim of [helicopter]; wind-tunnel: --thrust; none: the "
+                           "controls given.", default="helicopter"),
+         THRUST, WEIGHT.variant(help="Gross weight [kg] of --trim helicopter.", annotation=float | None, default=None,
+                                role=VALUE, settings={}),
+         SHAFT_ANGLE.variant(help="Shaft angle [deg] (--trim none, wind-tunnel).", annotation=float | None,
+                             role=VALUE),
+         COLLECTIVE.variant(role=VALUE), CYCLIC_LON, CYCLIC_LAT, CONTROL_ALTITUDE, *FORWARD_MODELS, FLIGHT, RPM,
+         STATIONS, TIP_LOSS, PLOT.variant(help="Draw the map as a polar contour plot to FILE.png (needs the plot "
+                                               "extra).", settings={}),
+         *OUTPUT)
+def disc(options):
     """The disc map over (azimuth, r/R): incidence, Mach number, C_L, reversed flow and stall.
 
     The picture of the lecture notes' Fig. 9: retreating-blade stall starts near the
@@ -296,20 +226,20 @@ def disc(
     from helicalc.api.forward import DISC_COLUMNS
     from helicalc.api.forward import disc as disc_map
 
+    trim, plot, json_out, csv_out = options.trim, options.plot, options.json_out, options.csv_out
     if trim not in ("none", "wind-tunnel", "helicopter"):
-        raise typer.BadParameter(f"must be one of none, wind-tunnel, helicopter (got {trim!r})", param_hint="--trim")
-    if trim == "wind-tunnel" and thrust is None:
-        raise typer.BadParameter("--trim wind-tunnel needs --thrust N", param_hint="--thrust")
+        raise typer.BadParameter(f"must be one of none, wind-tunnel, helicopter (got {trim!r})",
+                                 param_hint=options.name("trim"))
+    _check_wind_tunnel(options)
     if plot is not None:
         try:
             import matplotlib  # noqa: F401
         except ImportError:
             error(PLOT_INSTALL_HINT)
             raise typer.Exit(EXIT_NO_EXTRA) from None
-    study = _study(rotor, flight, rpm, None, stations, tip_loss, inflow, flapping, azimuths)
-    rows, points, solution = disc_map(study, parse_range(speed, "--speed"), trim=trim, thrust_n=thrust,
-                                      weight_kg=weight_kg, shaft_angle_deg=shaft_angle, collective_deg=collective,
-                                      cyclic_lon_deg=cyclic_lon, cyclic_lat_deg=cyclic_lat, altitude_m=altitude)
+    study = load(options.rotor, options.flight, **options.overrides())
+    rows, points, solution = disc_map(study, options.parsed("speed"), **options.keyed(
+        "trim", "thrust", "weight_kg", "shaft_angle", "collective", "cyclic_lon", "cyclic_lat", "altitude"))
     keys = [k for k, _ in DISC_COLUMNS]
     if plot is not None:
         from helicalc.commands.disc_plot import plot_disc

@@ -22,45 +22,36 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.batch import (
-    BatchOptions,
-    FailFastOpt,
-    JobsOpt,
-    JunitOpt,
-    MarkdownOpt,
-    RequireOpt,
-    RotorsArg,
-    gate_keys,
-    run_batch_command,
-    single,
-)
-from helicalc.commands.common import (
-    EXIT_NO_SOLUTION,
-    EXIT_NOT_CONVERGED,
-    CollectiveOpt,
-    CsvOpt,
-    FlightOpt,
-    IsaOffsetOpt,
-    JsonOpt,
-    RpmOpt,
-    StationsOpt,
-    SwirlOpt,
-    TipLossOpt,
-    handles_input_errors,
-    header,
-    load,
-    overrides,
-    parse_range,
+from helicalc.commands.batch import gate_keys, run_batch_command
+from helicalc.commands.common import EXIT_NO_SOLUTION, EXIT_NOT_CONVERGED, handles_input_errors, header, load
+from helicalc.commands.options import (
+    ALTITUDE,
+    BATCH,
+    COLLECTIVE,
+    DOWNLOAD,
+    FAIL_FAST,
+    FAIL_ON,
+    FLIGHT,
+    ISA_OFFSET,
+    JOBS,
+    JUNIT,
+    MARKDOWN,
+    OUTPUT,
+    RANGE,
+    ROTORS,
+    RPM,
+    SOLVER,
+    VALUE,
+    VZ,
+    WEIGHT,
+    command,
 )
 
 performance_app = typer.Typer()
 
-WeightOpt = typer.Option(..., "--weight-kg", help="Gross weight [kg]: a value or a:b[:step].", show_default=False)
-DownloadOpt = typer.Option(
-    0.0, "--download",
-    help="Download fraction f: the rotor lifts the weight times (1 + f), e.g. 0.03 for the fuselage "
-         "download in hover.",
-)
+ROTOR_SPEED = (FLIGHT, RPM, ISA_OFFSET, *SOLVER)  # the options of the rotor and its solver
+ALTITUDE_RANGE = ALTITUDE.variant(help="Altitudes [m] (ISA): a value or a:b[:step].", annotation=str | None,
+                                  role=RANGE)
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -69,13 +60,6 @@ def _message(text: str) -> None:
     from helicalc.render import message
 
     message(text)
-
-
-def _ranges(**texts) -> dict:
-    """Parsed ranges of the options given (None: not given), keyed by grid key."""
-    names = {"weight_kg": "--weight-kg", "altitude_m": "--altitude", "climb_rate_m_s": "--vz",
-             "collective_deg": "--collective"}
-    return {key: parse_range(text, names[key]) if text is not None else None for key, text in texts.items()}
 
 
 def _rpm(omega):
@@ -131,26 +115,10 @@ TRIM_TABLE_KEYS = ("status", "collective_deg", "power_w", "figure_of_merit", "ta
 
 @performance_app.command()
 @handles_input_errors
-def trim(
-    rotors: list[Path] | None = RotorsArg,
-    weight_kg: str = WeightOpt,
-    altitude: str | None = typer.Option(None, "--altitude", help="Altitudes [m] (ISA): a value or a:b[:step]."),
-    vz: str | None = typer.Option(None, "--vz", help="Climb rates [m/s], positive up: a value or a:b[:step]."),
-    download: float = DownloadOpt,
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, WEIGHT, ALTITUDE_RANGE,
+         VZ.variant(help="Climb rates [m/s], positive up: a value or a:b[:step].", annotation=str | None, role=RANGE),
+         DOWNLOAD, *ROTOR_SPEED, *OUTPUT, *BATCH)
+def trim(options):
     """Collective, power, torque and figure of merit at which thrust = weight x (1 + download).
 
     Weight, altitude and climb rate take a value or a range a:b[:step] (a grid,
@@ -163,17 +131,17 @@ def trim(
     from helicalc import render
     from helicalc.api import performance, runs
 
-    axes = _ranges(weight_kg=weight_kg, altitude_m=altitude, climb_rate_m_s=vz)
+    axes = options.keyed("weight_kg", "altitude", "vz")
     swept = [k for k in ("weight_kg", "altitude_m", "climb_rate_m_s") if axes[k] is not None and len(axes[k]) > 1]
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
+    batch, json_out, csv_out, download = options.batch, options.json_out, options.csv_out, options.download
+    if batch.wanted(options.rotors):
         work = partial(runs.trim, weight_kg=axes["weight_kg"], altitude_m=axes["altitude_m"],
-                       climb_rate_m_s=axes["climb_rate_m_s"], download_fraction=download, flight=flight,
-                       overrides=overrides(None, None, rpm, None, isa_offset, stations, tip_loss, swirl))
+                       climb_rate_m_s=axes["climb_rate_m_s"], download_fraction=download, flight=options.flight,
+                       overrides=options.overrides())
         table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + list(TRIM_TABLE_KEYS)
-        _batch("trim", rotors, work, batch, json_out, csv_out, table)
+        _batch("trim", options.rotors, work, batch, json_out, csv_out, table)
         return
-    study = load(single(rotors), flight, None, None, rpm, None, isa_offset, stations, tip_loss, swirl)
+    study = load(options.rotor, options.flight, **options.overrides())
     result = performance.trim(study, axes["weight_kg"], axes["altitude_m"], axes["climb_rate_m_s"], download)
     rows, keys = result.rows, result.keys
     if len(rows) == 1:
@@ -197,26 +165,10 @@ CEILING_TABLE_KEYS = ("weight_kg", "status", "ceiling_m", "collective_deg", "pow
 
 @performance_app.command()
 @handles_input_errors
-def ceiling(
-    rotors: list[Path] | None = RotorsArg,
-    weight_kg: str = WeightOpt,
-    vz: float = typer.Option(0.0, "--vz", help="Climb rate [m/s]: 0 for the hover ceiling, > 0 for the "
-                                               "altitude where that vertical climb is just possible."),
-    download: float = DownloadOpt,
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, WEIGHT, VZ.variant(help="Climb rate [m/s]: 0 for the hover ceiling, > 0 for the altitude where "
+                                         "that vertical climb is just possible.", annotation=float, default=0.0),
+         DOWNLOAD, *ROTOR_SPEED, *OUTPUT, *BATCH)
+def ceiling(options):
     """Hover ceiling out of ground effect: the altitude where power required meets power available.
 
     Needs an [engine] table; a [tail_rotor] table adds the tail rotor's power.
@@ -227,14 +179,14 @@ def ceiling(
     from helicalc import render
     from helicalc.api import performance, runs
 
-    weights = _ranges(weight_kg=weight_kg)["weight_kg"]
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
-        work = partial(runs.ceiling, weight_kg=weights, download_fraction=download, flight=flight,
-                       overrides=overrides(None, vz, rpm, None, isa_offset, stations, tip_loss, swirl))
-        _batch("ceiling", rotors, work, batch, json_out, csv_out, CEILING_TABLE_KEYS)
+    weights = options.parsed("weight_kg")
+    batch, json_out, csv_out, download = options.batch, options.json_out, options.csv_out, options.download
+    if batch.wanted(options.rotors):
+        work = partial(runs.ceiling, weight_kg=weights, download_fraction=download, flight=options.flight,
+                       overrides=options.overrides())
+        _batch("ceiling", options.rotors, work, batch, json_out, csv_out, CEILING_TABLE_KEYS)
         return
-    study = load(single(rotors), flight, None, vz, rpm, None, isa_offset, stations, tip_loss, swirl)
+    study = load(options.rotor, options.flight, **options.overrides())
     result = performance.ceiling(study, weights, download)
     rows, keys = result.rows, result.keys
     f, engine = study.flight, study.engine
@@ -254,27 +206,11 @@ def ceiling(
 
 @performance_app.command()
 @handles_input_errors
-def autorotation(
-    rotors: list[Path] | None = RotorsArg,
-    collective: str | None = typer.Option(
-        None, "--collective",
-        help="Collectives theta_75 [deg]: a value or a:b[:step] (default: the file's [flight] collective; "
-             "autorotation is flown at 0 to 3 deg, notes' design table)."),
-    altitude: str | None = typer.Option(None, "--altitude", help="Altitudes [m] (ISA): a value or a:b[:step]."),
-    flight: Path | None = FlightOpt,
-    rpm: float | None = RpmOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, COLLECTIVE.variant(
+    help="Collectives theta_75 [deg]: a value or a:b[:step] (default: the file's [flight] collective; autorotation "
+         "is flown at 0 to 3 deg, notes' design table).", annotation=str | None, role=RANGE),
+    ALTITUDE_RANGE, *ROTOR_SPEED, *OUTPUT, *BATCH)
+def autorotation(options):
     """Steady vertical autorotation: the descent rate at which the rotor needs no power.
 
     For each collective (and altitude) the climb rate V_z < 0 where the rotor
@@ -284,19 +220,18 @@ def autorotation(
     from helicalc import render
     from helicalc.api import performance, runs
 
-    axes = _ranges(collective_deg=collective, altitude_m=altitude)
+    axes = options.keyed("collective", "altitude")
     several_altitudes = axes["altitude_m"] is not None and len(axes["altitude_m"]) > 1
     table = (["collective_deg"] + (["altitude_m"] if several_altitudes else [])
              + ["status", "descent_rate_m_s", "vz_over_vh", "supported_weight_kg", "power_w", "flow_state",
                 "empirical"])
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
+    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
+    if batch.wanted(options.rotors):
         work = partial(runs.autorotation, collective_deg=axes["collective_deg"], altitude_m=axes["altitude_m"],
-                       flight=flight, overrides=overrides(None, None, rpm, None, isa_offset, stations, tip_loss,
-                                                          swirl))
-        _batch("autorotation", rotors, work, batch, json_out, csv_out, table)
+                       flight=options.flight, overrides=options.overrides())
+        _batch("autorotation", options.rotors, work, batch, json_out, csv_out, table)
         return
-    study = load(single(rotors), flight, None, None, rpm, None, isa_offset, stations, tip_loss, swirl)
+    study = load(options.rotor, options.flight, **options.overrides())
     result = performance.autorotation(study, axes["collective_deg"], axes["altitude_m"])
     rows, keys = result.rows, result.keys
     title = (f"vertical autorotation: {header(study)}\n{_rpm(study.flight.omega):.6g} rpm, "
@@ -316,29 +251,10 @@ def autorotation(
 
 @performance_app.command()
 @handles_input_errors
-def check(
-    rotors: list[Path] | None = RotorsArg,
-    weight_kg: float | None = typer.Option(
-        None, "--weight-kg", help="Gross weight [kg]: check at the hover trim for it (default: hover at the "
-                                  "file's collective)."),
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = typer.Option(None, "--altitude", help="Pressure altitude [m] (ISA)."),
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    fail_on: str | None = typer.Option(None, "--fail-on", metavar="warning",
-                                       help="warning: exit 6 when a design check is outside its typical range "
-                                            "(a batch gate)."),
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, WEIGHT.variant(help="Gross weight [kg]: check at the hover trim for it (default: hover at the file's "
+                                     "collective).", annotation=float | None, default=None, role=VALUE, settings={}),
+         FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *SOLVER, *OUTPUT, FAIL_ON, JOBS, FAIL_FAST, JUNIT, MARKDOWN)
+def check(options):
     """Compare the rotor and its hover condition with the notes' design-features table.
 
     Disc loading, blades, planform, twist, collective, tip speed, tip Mach
@@ -351,19 +267,18 @@ def check(
     from helicalc import render
     from helicalc.api import performance, runs
 
-    if fail_on not in (None, "warning"):
-        raise typer.BadParameter(f"must be warning (got {fail_on!r})", param_hint="--fail-on")
-    batch = BatchOptions(jobs, fail_fast, None, junit, markdown, fail_on_warning=fail_on == "warning")
-    if batch.wanted(rotors):
-        work = partial(runs.check, weight_kg=weight_kg, flight=flight,
-                       overrides=overrides(None if weight_kg is not None else collective, 0.0, rpm, altitude,
-                                           isa_offset, stations, tip_loss, swirl))
+    if options.fail_on not in (None, "warning"):
+        raise typer.BadParameter(f"must be warning (got {options.fail_on!r})", param_hint=options.name("fail_on"))
+    weight_kg, json_out, csv_out, batch = options.weight_kg, options.json_out, options.csv_out, options.batch
+    overrides = options.overrides(collective_deg=None if weight_kg is not None else options.collective,
+                                  climb_rate_m_s=0.0)
+    if batch.wanted(options.rotors):
+        work = partial(runs.check, weight_kg=weight_kg, flight=options.flight, overrides=overrides)
         columns = [render.Column("reference", "reference", "", "") if c.key == "source" else c
                    for c in render.DESIGN_CHECK_COLUMNS]
-        run_batch_command("check", rotors, work, batch, json_out, csv_out, columns, [])
+        run_batch_command("check", options.rotors, work, batch, json_out, csv_out, columns, [])
         return
-    study = load(single(rotors), flight, None if weight_kg is not None else collective, 0.0, rpm, altitude, isa_offset,
-                 stations, tip_loss, swirl)
+    study = load(options.rotor, options.flight, **overrides)
     result = performance.check(study, weight_kg)
     if result.status != "ok":
         if result.status == "not converged" and weight_kg is None:

@@ -23,32 +23,21 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.common import (
-    CsvOpt,
-    JsonOpt,
-    check_option,
-    error,
-    handles_input_errors,
-    parse_range,
-)
+from helicalc.commands.common import error, handles_input_errors
+from helicalc.commands.options import ALPHA, MACH, OUTPUT, REYNOLDS, Opt, check_option, command
 
 polar_app = typer.Typer(help="Section polars: list the bundled ones, show one, convert between formats.",
                         no_args_is_help=True)
 
-PolarArg = typer.Argument(..., help="A bundled polar's name (see 'helicalc polar list') or a polar file "
-                          "(C81, XFOIL, CSV or TOML).", metavar="NAME|PATH", show_default=False)
-ReynoldsOpt = typer.Option(None, "--reynolds", help="Reynolds number, for a polar with several "
-                           "(default: the file's default one).")
-ConvertInArg = typer.Argument(..., help="Polar to convert: a bundled name or a file (C81, XFOIL, CSV, TOML).",
-                              metavar="IN", show_default=False)
-ConvertOutArg = typer.Argument(..., help="File to write: .c81 (C81 table) or .csv (native CSV).",
-                               metavar="OUT", show_default=False)
-ConvertReynoldsOpt = typer.Option(None, "--reynolds", help="For a polar with several Reynolds numbers: "
-                                  "which one to write (C81 has no Reynolds dimension: default the file's "
-                                  "default one; CSV: default all of them).")
-MachOpt = typer.Option(None, "--mach", help="Mach number [-] (default: the table's own, or its lowest "
-                       "for a multi-Mach table).")
-AlphaOpt = typer.Option("-20:20:1", "--alpha", help="Incidences [deg]: a:b[:step] or a value.")
+POLAR = Opt("polar", None, "A bundled polar's name (see 'helicalc polar list') or a polar file (C81, XFOIL, CSV or "
+            "TOML).", str, ..., settings=dict(metavar="NAME|PATH", show_default=False))
+CONVERT_IN = Opt("source", None, "Polar to convert: a bundled name or a file (C81, XFOIL, CSV, TOML).", str, ...,
+                 settings=dict(metavar="IN", show_default=False))
+CONVERT_OUT = Opt("target", None, "File to write: .c81 (C81 table) or .csv (native CSV).", Path, ...,
+                  settings=dict(metavar="OUT", show_default=False))
+CONVERT_REYNOLDS = REYNOLDS.variant(help="For a polar with several Reynolds numbers: which one to write (C81 has no "
+                                         "Reynolds dimension: default the file's default one; CSV: default all of "
+                                         "them).")
 
 SOURCE_WIDTH = 70  # characters of the source shown in the list table (all of it in JSON/CSV)
 CONVERT_FORMATS = {".c81": "c81", ".csv": "csv"}
@@ -102,11 +91,13 @@ def _table_at(polar_set, reynolds: float | None):
 
 @polar_app.command("list")
 @handles_input_errors
-def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def list_polars(options):
     """List the bundled polars: name, section, Reynolds numbers, Mach range, source."""
     from helicalc import render
     from helicalc.airfoil.library import bundled_polars
 
+    json_out, csv_out = options.json_out, options.csv_out
     entries = bundled_polars()
     rows = []
     for entry in entries:
@@ -128,24 +119,19 @@ def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
 
 @polar_app.command("show")
 @handles_input_errors
-def show(
-    polar: str = PolarArg,
-    mach: float | None = MachOpt,
-    alpha: str = AlphaOpt,
-    reynolds: float | None = ReynoldsOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(POLAR, MACH, ALPHA, REYNOLDS, *OUTPUT)
+def show(options):
     """C_L, C_D and C_L/C_D against incidence at one Mach number."""
     import numpy as np
 
     from helicalc import render
     from helicalc.airfoil.polar import mach_warning
 
-    alphas = check_option(parse_range(alpha, "--alpha"), "--alpha", ge=-180, le=180)
-    check_option(mach, "--mach", ge=0, lt=1)
-    check_option(reynolds, "--reynolds", gt=0)
-    polar_set = _load_set(polar)
+    json_out, csv_out, mach, reynolds = options.json_out, options.csv_out, options.mach, options.reynolds
+    alphas = check_option(options.parsed("alpha"), options.name("alpha"), ge=-180, le=180)
+    options.check("mach", ge=0, lt=1)
+    options.check("reynolds", gt=0)
+    polar_set = _load_set(options.polar)
     table = _table_at(polar_set, reynolds)
     if mach is None:
         mach = table.reference_mach if table.mach.size == 1 else float(table.mach[0])
@@ -186,11 +172,8 @@ def show(
 
 @polar_app.command("convert")
 @handles_input_errors
-def convert(
-    source: str = ConvertInArg,
-    target: Path = ConvertOutArg,
-    reynolds: float | None = ConvertReynoldsOpt,
-):
+@command(CONVERT_IN, CONVERT_OUT, CONVERT_REYNOLDS)
+def convert(options):
     """Convert a polar to C81 or native CSV, chosen by OUT's suffix."""
     import numpy as np
 
@@ -198,10 +181,11 @@ def convert(
     from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, c81_to_polar, format_c81
     from helicalc.airfoil.readers import format_csv_polar
 
+    source, target, reynolds = options.source, options.target, options.reynolds
     kind = CONVERT_FORMATS.get(target.suffix.lower())
     if kind is None:
         raise typer.BadParameter(f"OUT must end in .c81 or .csv, got {target.name!r}", param_hint="OUT")
-    check_option(reynolds, "--reynolds", gt=0)
+    options.check("reynolds", gt=0)
     polar_set = _load_set(source)
     if kind == "csv":
         if reynolds is not None:

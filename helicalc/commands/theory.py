@@ -21,36 +21,43 @@ from helicalc.commands.common import (
     EXIT_NO_EXTRA,
     EXIT_NOT_CONVERGED,
     PLOT_INSTALL_HINT,
-    AltitudeOpt,
-    CollectiveOpt,
-    CsvOpt,
-    FlightOpt,
-    IsaOffsetOpt,
-    JsonOpt,
-    RotorArg,
-    RpmOpt,
-    StationsOpt,
-    SwirlOpt,
-    TipLossOpt,
-    bad_value,
-    check_limits,
-    check_option,
     flight_summary,
     handles_input_errors,
     header,
     load,
-    parse_range,
     warn,
+)
+from helicalc.commands.options import (
+    ALTITUDE,
+    COLLECTIVE,
+    FLIGHT,
+    ISA_OFFSET,
+    MEASURED,
+    OUTPUT,
+    PLOT,
+    POWER_W,
+    RANGE,
+    RATIO,
+    ROTOR,
+    RPM,
+    SOLVER,
+    THRUST_N,
+    TIP_PITCH,
+    LIFT_SLOPE,
+    VALUE,
+    VZ,
+    WEIGHT,
+    bad_value,
+    check_limits,
+    command,
 )
 
 theory_app = typer.Typer()
 
 HORSEPOWER_W = 745.69987  # [W] one mechanical horsepower (the notes' design table quotes kg/hp)
 
-WeightOpt = typer.Option(None, "--weight-kg", help="Mass the rotor carries [kg] (thrust = m g).")
-ThrustOpt = typer.Option(None, "--thrust-n", help="Rotor thrust [N] (instead of --weight-kg).")
-PlotOpt = typer.Option(None, "--plot", metavar="FILE.png",
-                       help="Also draw the curve, the state regions and the measurements (needs matplotlib).")
+MASS = WEIGHT.variant(help="Mass the rotor carries [kg] (thrust = m g).", annotation=float | None, default=None,
+                      role=VALUE, settings={})
 
 
 def _emit(data_json, rows, keys, csv_out, json_out):
@@ -65,18 +72,10 @@ def _emit(data_json, rows, keys, csv_out, json_out):
 
 @theory_app.command("momentum")
 @handles_input_errors
-def momentum_command(
-    rotor: Path | None = RotorArg,
-    weight_kg: float | None = WeightOpt,
-    thrust_n: float | None = ThrustOpt,
-    vz: str | None = typer.Option(None, "--vz", help="Climb rates [m/s]: a:b[:step] or a value (default: the file's)."),
-    power_w: float | None = typer.Option(None, "--power-w", help="Measured or computed shaft power [W]: figure of merit and power loading."),
-    flight: Path | None = FlightOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(ROTOR, MASS, THRUST_N, VZ.variant(help="Climb rates [m/s]: a:b[:step] or a value (default: the file's).",
+                                          annotation=str | None, role=RANGE),
+         POWER_W, FLIGHT, ALTITUDE, ISA_OFFSET, *OUTPUT)
+def momentum_command(options):
     """Momentum theory of the notes' chapter 2: v_h, induced velocity and ideal power in climb and descent."""
     import numpy as np
 
@@ -84,13 +83,15 @@ def momentum_command(
     from helicalc.atmosphere import GRAVITY
     from helicalc.theory import descent, momentum
 
+    weight_kg, thrust_n, power_w = options.weight_kg, options.thrust_n, options.power_w
+    json_out, csv_out = options.json_out, options.csv_out
     if (weight_kg is None) == (thrust_n is None):
         raise typer.BadParameter("give one of --weight-kg or --thrust-n", param_hint="momentum")
-    check_option(thrust_n, "--thrust-n", gt=0)
-    check_option(power_w, "--power-w", gt=0)
-    climb_rates = parse_range(vz, "--vz") if vz is not None else None
+    options.check("thrust_n", gt=0)
+    options.check("power_w", gt=0)
+    climb_rates = options.parsed("vz")
     check_limits(weight_kg=weight_kg, climb_rate_m_s=climb_rates)
-    case = load(rotor, flight, altitude=altitude, isa_offset=isa_offset)
+    case = load(options.rotor, options.flight, **options.overrides())
     thrust = thrust_n if thrust_n is not None else weight_kg * GRAVITY
     density = float(case.air(case.flight.altitude).density)
     area = case.rotor.disc_area
@@ -150,22 +151,9 @@ def _bemt_hover(case, collective):
 
 @theory_app.command("bet")
 @handles_input_errors
-def bet_command(
-    rotor: Path | None = RotorArg,
-    weight_kg: float | None = typer.Option(None, "--weight-kg", help="Solve for the pitch that lifts this mass [kg] (hover)."),
-    tip_pitch_deg: float | None = typer.Option(None, "--tip-pitch", help="Tip pitch theta_t of the ideally twisted blade [deg] (default: 0.75 x the collective)."),
-    lift_slope: float | None = typer.Option(None, "--lift-slope", help="Lift-curve slope a [1/rad] (default: the polar's at 0.75 R)."),
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(ROTOR, MASS.variant(help="Solve for the pitch that lifts this mass [kg] (hover)."), TIP_PITCH, LIFT_SLOPE,
+         FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *SOLVER, *OUTPUT)
+def bet_command(options):
     """Simple blade element theory of the notes' chapter 3 in hover, beside the combined theory (BEMT).
 
     Without --weight-kg: C_T from the tip pitch. With --weight-kg: the tip pitch (and
@@ -177,12 +165,14 @@ def bet_command(
     from helicalc.atmosphere import GRAVITY
     from helicalc.theory import blade_element as bet
 
+    weight_kg, tip_pitch_deg, lift_slope = options.weight_kg, options.tip_pitch_deg, options.lift_slope
+    json_out, csv_out = options.json_out, options.csv_out
     if tip_pitch_deg is not None and weight_kg is not None:
         raise typer.BadParameter("give --tip-pitch or --weight-kg, not both", param_hint="bet")
     check_limits(weight_kg=weight_kg)
-    check_option(lift_slope, "--lift-slope", gt=0)
-    check_option(tip_pitch_deg, "--tip-pitch")
-    case = load(rotor, flight, collective, 0.0, rpm, altitude, isa_offset, stations, tip_loss, swirl)
+    options.check("lift_slope", gt=0)
+    options.check("tip_pitch_deg")
+    case = load(options.rotor, options.flight, **options.overrides(climb_rate_m_s=0.0))
     r = case.rotor
     air = case.air(case.flight.altitude)
     omega, rho, sound = case.flight.omega, float(air.density), float(air.speed_of_sound)
@@ -198,7 +188,7 @@ def bet_command(
         theta_t = math.radians(tip_pitch_deg) if tip_pitch_deg is not None else float(bet.tip_pitch_from_collective(case.base_collective()))
         theta_75 = float(bet.collective_from_tip_pitch(theta_t)) if tip_pitch_deg is not None else case.base_collective()
         if not -30.0 <= math.degrees(theta_75) <= 45.0:
-            raise bad_value("--tip-pitch", f"gives a collective theta_75 of {math.degrees(theta_75):.4g} deg, "
+            raise bad_value(options.name("tip_pitch_deg"), f"gives a collective theta_75 of {math.degrees(theta_75):.4g} deg, "
                             f"outside -30 to 45 deg (got {tip_pitch_deg!r})")
         ct_s = float(bet.thrust_coefficient(theta_t, sigma, a))
         lam_s = float(bet.inflow_ratio(theta_t, sigma, a))
@@ -322,34 +312,26 @@ def castles_gray_rows():
 
 @theory_app.command("states")
 @handles_input_errors
-def states_command(
-    rotor: Path | None = RotorArg,
-    ratios: str = typer.Option("-3:1:0.1", "--ratio", help="V_z / v_h values: a:b[:step] or a value."),
-    weight_kg: float | None = typer.Option(None, "--weight-kg", help="Mass [kg] for v_h (default: the BEMT hover thrust at the file's condition)."),
-    measured: bool = typer.Option(False, "--measured", help="Instead, compare the Castles & Gray (1951) run-4 measurements with the curve."),
-    plot: Path | None = PlotOpt,
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(ROTOR, RATIO, MASS.variant(help="Mass [kg] for v_h (default: the BEMT hover thrust at the file's "
+                                         "condition)."),
+         MEASURED, PLOT, FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *OUTPUT)
+def states_command(options):
     """Flow states of axial flight, the notes' Fig. 9: V_i / v_h against V_z / v_h, with the measurements."""
     from helicalc import render
     from helicalc.atmosphere import GRAVITY
     from helicalc.theory import momentum
 
+    weight_kg, measured, plot = options.weight_kg, options.measured, options.plot
+    json_out, csv_out = options.json_out, options.csv_out
     check_limits(weight_kg=weight_kg)
-    values = parse_range(ratios, "--ratio")
+    values = options.parsed("ratios")
     if plot is not None:
         try:
             import matplotlib  # noqa: F401
         except ImportError:
             render.message(f"error: {PLOT_INSTALL_HINT}")
             raise typer.Exit(EXIT_NO_EXTRA) from None
-    case = load(rotor, flight, collective, 0.0, rpm, altitude, isa_offset)
+    case = load(options.rotor, options.flight, **options.overrides(climb_rate_m_s=0.0))
     density = float(case.air(case.flight.altitude).density)
     if weight_kg is not None:
         thrust = weight_kg * GRAVITY

@@ -18,48 +18,33 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.common import (
-    EXIT_NO_EXTRA,
-    EXIT_NO_SOLUTION,
-    PLOT_INSTALL_HINT,
-    CsvOpt,
-    JsonOpt,
-    handles_input_errors,
-)
+from helicalc.commands.common import EXIT_NO_EXTRA, EXIT_NO_SOLUTION, PLOT_INSTALL_HINT, handles_input_errors
+from helicalc.commands.options import FAST, LIST, MARKDOWN, OUTPUT, PLOT, Opt, command
 
 EXIT_OUTSIDE_TOLERANCE = EXIT_NO_SOLUTION
 
 validate_app = typer.Typer()
 
-CasesArg = typer.Argument(None, help="Case names (default: all; see --list).", show_default=False)
-PlotOpt = typer.Option(None, "--plot", metavar="DIR",
-                       help="Write one PNG per case into DIR (needs the plot extra).")
-MarkdownOpt = typer.Option(
-    None, "--markdown", metavar="FILE",
-    help="Write the tables as Markdown: into FILE between its generated-tables markers, "
-         "a new FILE, or '-' for stdout.")
-FastOpt = typer.Option(False, "--fast", help="Only the cases marked fast.")
-ListOpt = typer.Option(False, "--list", help="List the bundled cases and exit.")
+CASES = Opt("cases", None, "Case names (default: all; see --list).", list[str] | None,
+            settings=dict(show_default=False))
 
 
 @validate_app.command("validate")
 @handles_input_errors
-def validate(
-    cases: list[str] | None = CasesArg,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    plot: Path | None = PlotOpt,
-    markdown: str | None = MarkdownOpt,
-    fast: bool = FastOpt,
-    list_cases: bool = ListOpt,
-):
+@command(CASES, *OUTPUT, PLOT.variant(help="Write one PNG per case into DIR (needs the plot extra).",
+                                      settings=dict(metavar="DIR")),
+         MARKDOWN.variant(help="Write the tables as Markdown: into FILE between its generated-tables markers, a "
+                               "new FILE, or '-' for stdout."), FAST, LIST)
+def validate(options):
     """Compare helicalc with published rotor measurements (bundled cases)."""
     from helicalc import render
     from helicalc.config import ConfigError
     from helicalc.validation import case_names, load_case_spec, report, run_case
 
+    cases, plot, markdown = options.cases, options.plot, options.markdown
+    json_out, csv_out = options.json_out, options.csv_out
     names = case_names()
-    if list_cases:
+    if options.list_cases:
         for name in names:
             spec = load_case_spec(name)
             typer.echo(f"{name}\t{spec.title}")
@@ -74,7 +59,7 @@ def validate(
         if not have_matplotlib():
             render.message(f"error: {PLOT_INSTALL_HINT}")
             raise typer.Exit(EXIT_NO_EXTRA)
-    if fast:
+    if options.fast:
         selected = [n for n in selected if load_case_spec(n).fast]
     results = [run_case(name) for name in selected]
 
