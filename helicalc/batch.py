@@ -2,7 +2,7 @@
 
 A batch is a list of sources (rotor files or bundled names) and a work function: a
 module-level function (or a functools.partial of one with picklable arguments) that takes
-one source and returns its RotorRun (helicalc.api.runs has one for each rotor command).
+one source and returns its RotorRun (helicalc.api.run lists one for each rotor command).
 run_batch solves them in worker processes that share nothing but the runs they return
 (forked on Linux, spawned elsewhere: the work items are picklable), or in this process
 for one source or jobs=1, and gives the runs back in the order of the sources, whatever
@@ -35,7 +35,8 @@ class RotorRun:
     counts of points; outside: design checks outside their typical ranges (check);
     error: the input error that stopped this rotor (an exception: ConfigError or
     PolarFileError); python_warnings: (message, category, filename, lineno) of the Python
-    warnings raised while solving it."""
+    warnings raised while solving it; study, result: the Study and the API's result, for the
+    one-rotor form in the process that solved it (solve_one, a batch's unit, drops them)."""
 
     source: str
     rows: list[dict] = field(default_factory=list)
@@ -47,6 +48,8 @@ class RotorRun:
     outside: list[str] = field(default_factory=list)
     error: Exception | None = None
     python_warnings: list[tuple] = field(default_factory=list)
+    study: object = None
+    result: object = None
 
 
 def source_label(source) -> str:
@@ -72,6 +75,7 @@ def solve_one(work: Callable, source) -> RotorRun:
         except input_errors() as exc:
             run = RotorRun(source_label(source), error=exc)
     run.python_warnings = [(str(w.message), w.category, w.filename, w.lineno) for w in caught]
+    run.study = run.result = None  # a batch writes records only: nothing more to send back
     return run
 
 

@@ -29,14 +29,13 @@ for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import typer  # noqa: E402
 
-from helicalc.commands.batch import gate_keys, refuse_in_batch, run_batch_command  # noqa: E402
+from helicalc.commands.batch import gate_keys, refuse_in_batch, run_rotor_command, show_messages  # noqa: E402
 from helicalc.commands.common import (  # noqa: E402
     Progress,
     check_grid_size,
     flight_summary,
     handles_input_errors,
     header,
-    load,
     method_summary,
     report_unconverged,
     screenful,
@@ -85,13 +84,12 @@ def _main(options):
 
 # ----------------------------------------------------------------------------- single point
 
-def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwise: bool):
+def _one_point(run, title: str, json_out: bool, csv_out: str | None, spanwise: bool) -> int:
+    """hover and climb of one rotor: its quantity table (and spanwise distribution); the exit code."""
     from helicalc import render
-    from helicalc.api import solve
-    from helicalc.api.runs import point_notes
 
-    result = solve(study)
-    warn_all(point_notes(study, result))
+    show_messages(run)
+    study, result = run.study, run.result
     row = result.rows()[0]
     span = result.spanwise_rows(0) if spanwise else None
     data = dict(row, spanwise=span) if span is not None else row
@@ -112,7 +110,7 @@ def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwi
     code = report_unconverged([row])
     if code:
         render.message(f"failed stations (index from the root): {row['failed_stations']}")
-        raise typer.Exit(code)
+    return code
 
 
 SWEEP_TABLE_TOTALS = ("thrust_n", "power_w", "ct", "cp", "figure_of_merit")
@@ -139,20 +137,17 @@ def axial_table_columns(conditions) -> list:
 
 def _point_command(name: str, title: str, options, overrides: dict) -> None:
     """hover and climb: one rotor (its quantity table), or a batch; overrides: helicalc.load's."""
-    batch = options.batch
-    if not batch.wanted(options.rotors):
-        _single_point(load(options.rotor, options.flight, **overrides), title, options.json_out, options.csv_out,
-                      options.spanwise)
-        return
     from functools import partial
 
-    from helicalc.api import runs
+    from helicalc.api.axial import point_run
 
-    refuse_in_batch(SPANWISE.flag, options.spanwise)
+    if options.batch.wanted(options.rotors):
+        refuse_in_batch(SPANWISE.flag, options.spanwise)
     conditions = ["collective_deg"] + (["climb_rate_m_s"] if name == "climb" else [])
-    run_batch_command(name, options.rotors, partial(runs.axial_point, flight=options.flight, overrides=overrides),
-                      batch, options.json_out, options.csv_out, axial_table_columns(conditions),
-                      gate_keys(axial_columns()))
+    run_rotor_command(name, options, partial(point_run, flight=options.flight, overrides=overrides),
+                      axial_table_columns(conditions), gate_keys(axial_columns()),
+                      partial(_one_point, title=title, json_out=options.json_out, csv_out=options.csv_out,
+                              spanwise=options.spanwise))
 
 
 POINT_OPTIONS = (FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *SOLVER, SPANWISE, *OUTPUT, *BATCH)
@@ -192,61 +187,85 @@ def sweep(options):
     With --csv FILE and more points than fit on a screen, stdout gets a summary instead
     of the table; a table of more than 1000 points is printed in pages of 1000, each with
     its header. Several rotors: a batch (each rotor's records held until all are solved)."""
-    from contextlib import ExitStack
     from functools import partial
 
-    from helicalc import render
-    from helicalc.api import runs, solve_blocks
+    from helicalc.api.axial import sweep_run
 
     given = options.keyed("collective", "vz", "rpm", "altitude")
     axes = {key: values for key, values in given.items() if values is not None}
     if not axes:
         names = ", ".join(options.name(p) for p in ("vz", "collective", "rpm", "altitude"))
         raise typer.BadParameter(f"give at least one of {names}", param_hint="sweep")
-    total = check_grid_size(axes)
-    batch = options.batch
-    json_out, csv_out = options.json_out, options.csv_out
-    if batch.wanted(options.rotors):
-        work = partial(runs.sweep, axes=axes, block_points=SWEEP_BLOCK_POINTS, flight=options.flight,
-                       overrides=options.overrides())
-        run_batch_command("sweep", options.rotors, work, batch, json_out, csv_out, axial_table_columns(axes),
-                          gate_keys(axial_columns()))
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    table = not json_out and csv_out != "-"
-    summary_only = table and csv_out is not None and total > screenful()
-    summary = runs.SweepSummary(axes)
-    table_out = None
-    with Progress(total) as progress, ExitStack() as outputs:
-        csv_sink = outputs.enter_context(render.open_output(csv_out)) if csv_out is not None else None
-        json_list = render.JsonListWriter(outputs.enter_context(render.open_output("-"))) if json_out else None
-        csv_writer = None
-        for block in solve_blocks(study, block_points=SWEEP_BLOCK_POINTS, **axes):
-            columns = block.columns()
-            if csv_sink is not None:
-                csv_writer = csv_writer or render.CsvWriter(csv_sink, list(block.keys))
-                csv_writer.write_columns(columns)
-            summary.add(block, columns)
-            if table and not summary_only:
-                table_out = table_out or render.RowTableWriter(_sweep_title(study, summary),
-                                                               axial_table_columns(axes), sys.stdout)
-            if json_list is not None or table_out is not None:
-                rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
-                if json_list is not None:
-                    json_list.write(rows)
-                if table_out is not None:
-                    table_out.write(rows)
-            progress(summary.points, total)
-        if json_list is not None:
-            json_list.close()
-    warn_all(summary.warnings(study))
-    if table_out is not None:
-        table_out.close()
-    elif summary_only:
-        render.message_out(f"{_sweep_title(study, summary)}\n{summary.text(csv_out)}")
-    code = report_unconverged(bad=summary.points - summary.converged, total=summary.points)
-    if code:
-        raise typer.Exit(code)
+    stream = SweepStream(axial_table_columns(axes), check_grid_size(axes), options.json_out, options.csv_out)
+    run_rotor_command("sweep", options, partial(sweep_run, axes=axes, block_points=SWEEP_BLOCK_POINTS,
+                                                flight=options.flight, overrides=options.overrides()),
+                      axial_table_columns(axes), gate_keys(axial_columns()), stream.finish, around=stream,
+                      stream=stream)
+
+
+class SweepStream:
+    """The one-rotor sweep's output, written block by block as the blocks are solved (memory
+    stays flat): CSV, a JSON list or the table in pages; with --csv FILE and more points
+    than fit on a screen, a summary on stdout instead of the table; a progress bar at a
+    terminal. A context manager around the solve (helicalc.api.axial.sweep_run's stream)."""
+
+    def __init__(self, columns, total: int, json_out: bool, csv_out: str | None):
+        self.columns, self.total, self.json_out, self.csv_out = columns, total, json_out, csv_out
+        self.table = not json_out and csv_out != "-"
+        self.summary_only = self.table and csv_out is not None and total > screenful()
+        self.table_out = self.csv_writer = self.csv_sink = self.json_list = None
+
+    def __enter__(self):
+        from contextlib import ExitStack
+
+        self.outputs = ExitStack().__enter__()
+        self.progress = self.outputs.enter_context(Progress(self.total))
+        return self
+
+    def start(self, study) -> None:
+        """The study loaded: its warnings, the outputs opened."""
+        from helicalc import render
+
+        warn_all(study.warnings)
+        if self.csv_out is not None:
+            self.csv_sink = self.outputs.enter_context(render.open_output(self.csv_out))
+        if self.json_out:
+            self.json_list = render.JsonListWriter(self.outputs.enter_context(render.open_output("-")))
+
+    def block(self, study, summary, block, columns) -> None:
+        """A block solved: written out."""
+        from helicalc import render
+
+        if self.csv_sink is not None:
+            self.csv_writer = self.csv_writer or render.CsvWriter(self.csv_sink, list(block.keys))
+            self.csv_writer.write_columns(columns)
+        if self.table and not self.summary_only:
+            self.table_out = self.table_out or render.RowTableWriter(_sweep_title(study, summary), self.columns,
+                                                                     sys.stdout)
+        if self.json_list is not None or self.table_out is not None:
+            rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
+            if self.json_list is not None:
+                self.json_list.write(rows)
+            if self.table_out is not None:
+                self.table_out.write(rows)
+        self.progress(summary.points, self.total)
+
+    def __exit__(self, *exc):
+        if exc[0] is None and self.json_list is not None:
+            self.json_list.close()
+        return self.outputs.__exit__(*exc)
+
+    def finish(self, run) -> int:
+        """After the solve: the flow warnings, the end of the table (or the summary); the exit code."""
+        from helicalc import render
+
+        study, summary = run.study, run.result
+        warn_all(summary.warnings(study))
+        if self.table_out is not None:
+            self.table_out.close()
+        elif self.summary_only:
+            render.message_out(f"{_sweep_title(study, summary)}\n{summary.text(self.csv_out)}")
+        return report_unconverged(bad=summary.points - summary.converged, total=summary.points)
 
 
 SWEEP_BLOCK_POINTS = 1024  # points solved and written at a time by `sweep`

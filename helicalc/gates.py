@@ -8,7 +8,7 @@ A gate is three tokens, read by a small grammar of its own (never Python's eval)
     NUMBER := [+-] digits [. digits] [e|E [+-] digits]   (no unit: the unit is in the key)
 
 with any spaces between the tokens. The keys a gate may name are the numeric keys of the
-command's records (the result columns' own keys: helicalc.api.runs.gate_keys). A row
+command's records (the result columns' own keys: helicalc.commands.batch.gate_keys). A row
 passes a gate when its value compares as asked; a row without a value there (a point that
 did not converge, a quantity that has none at that point) fails it: a requirement that
 cannot be shown to hold is not met.

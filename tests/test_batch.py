@@ -15,7 +15,7 @@ from functools import partial
 
 import pytest
 
-from helicalc.api import runs
+from helicalc.api.axial import point_run
 from helicalc.batch import run_batch
 from helicalc.config import ConfigError
 
@@ -46,7 +46,7 @@ def test_worker_processes_give_the_runs_of_this_process_in_the_order_given(tmp_p
     broken = tmp_path / "broken.toml"
     broken.write_text(BROKEN, encoding="utf-8")
     sources = [str(paths[2]), "caradonna_tung", str(broken), str(paths[0]), str(paths[3])]
-    work = partial(runs.axial_point, overrides={"rpm": 390.0})
+    work = partial(point_run, overrides={"rpm": 390.0})
     here = list(run_batch(work, sources, jobs=1))
     spawned = list(run_batch(work, sources, jobs=2, start_method="spawn"))
     assert [r.source for r in here] == [r.source for r in spawned] == sources
@@ -66,7 +66,7 @@ def test_closing_a_batch_early_solves_no_more(tmp_path, configs_dir):
 
     def work(source):
         solved_sources.append(source)
-        return runs.axial_point(source)
+        return point_run(source)
 
     with closing(run_batch(work, paths, jobs=1)) as solved:
         for run in solved:
@@ -79,7 +79,7 @@ def test_a_batch_run_has_the_records_of_the_api(configs_dir):
     import helicalc
 
     study = helicalc.load("caradonna_tung", collective_deg=5.0)
-    (run,) = run_batch(partial(runs.axial_point, overrides={"collective_deg": 5.0}), ["caradonna_tung"])
+    (run,) = run_batch(partial(point_run, overrides={"collective_deg": 5.0}), ["caradonna_tung"])
     assert run.rows == helicalc.solve(study).rows()
     assert run.keys == list(helicalc.solve(study).keys)
 

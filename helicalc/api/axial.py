@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
 from pydantic import ValidationError
 
 from helicalc.api.result import AxialResult
+from helicalc.api.run import load_source, warning_lines
+from helicalc.batch import RotorRun, source_label
 from helicalc.config.build import Study
 from helicalc.config.errors import ConfigError, first_error
 from helicalc.config.schema import GRID_AXES, MAX_GRID_POINTS, Grid
@@ -127,3 +130,96 @@ def solve_axial_blocks(study: Study, block_points: int = 1024, **grid):
         conditions, values = study.grid_conditions(axes, slice(start, min(start + step, total)))
         solution = bemt_solve(study.rotor, conditions, study.options)
         yield _result(study, solution, values, tuple(axes))
+
+
+# ----------------------------------------------------------------------------- one rotor's run
+
+def point_notes(study, result) -> list[str]:
+    """The notes of a single operating point: the result's flow warnings and, in a converged
+    hover, the design checks outside their typical ranges."""
+    notes = list(result.warnings())
+    if study.flight.climb_rate == 0.0 and result.all_converged:
+        from helicalc.performance.checks import design_warnings
+
+        notes += design_warnings(study, result.solution)
+    return notes
+
+
+def point_run(source, flight=None, overrides: dict | None = None) -> RotorRun:
+    """`helicalc hover` / `climb` of one rotor: its one record (result: its AxialResult)."""
+    study = load_source(source, flight, overrides)
+    result = solve_axial(study)
+    rows = result.rows()
+    return RotorRun(source_label(source), rows, list(result.keys),
+                    messages=warning_lines(list(study.warnings) + point_notes(study, result)),
+                    not_converged=sum(1 for r in rows if not r["converged"]), study=study, result=result)
+
+
+class SweepSummary:
+    """What a streamed sweep leaves behind: counts, the ranges of the swept keys and of a few
+    totals, the extreme Reynolds and Mach numbers (for the warnings), the first block (for
+    the method line)."""
+
+    RANGES = ("thrust_n", "power_w", "figure_of_merit")
+
+    def __init__(self, axes: dict):
+        self.axes = list(axes)
+        self.points = 0
+        self.converged = 0
+        self.first = None
+        self.low = {k: math.inf for k in self.axes + list(self.RANGES)}
+        self.high = {k: -math.inf for k in self.axes + list(self.RANGES)}
+        self.reynolds = []
+        self.mach = []
+
+    def add(self, block, columns: dict) -> None:
+        self.first = self.first or block
+        self.points += len(block)
+        self.converged += int(np.sum(block.converged))
+        for key in self.low:
+            values = [v for v in columns[key] if v is not None]
+            if values:
+                self.low[key] = min(self.low[key], min(values))
+                self.high[key] = max(self.high[key], max(values))
+        for target, values in ((self.reynolds, block.section_reynolds),
+                               (self.mach, np.concatenate([block.solution.mach_min, block.solution.mach_max]))):
+            finite = values[np.isfinite(values)]
+            if finite.size:
+                target.extend((float(finite.min()), float(finite.max())))
+
+    def warnings(self, study) -> list[str]:
+        """The flow warnings of all the points seen (helicalc.api.result.flow_warnings)."""
+        from helicalc.api.result import flow_warnings
+
+        return flow_warnings(study, self.reynolds, self.mach, self.mach)
+
+    def text(self, where: str) -> str:
+        lines = [f"{self.points} points, {self.converged} converged; written to {where}"]
+        for key in self.axes + list(self.RANGES):
+            if math.isfinite(self.low[key]):
+                lines.append(f"  {key}: {self.low[key]:.6g} to {self.high[key]:.6g}")
+        return "\n".join(lines)
+
+
+def sweep_run(source, axes: dict, block_points: int, flight=None, overrides: dict | None = None,
+              stream=None) -> RotorRun:
+    """`helicalc sweep` of one rotor: the records of its grid axes, solved block by block
+    (result: its SweepSummary). stream, when given, takes the blocks as they are solved
+    instead of the run's rows (memory stays flat: the one-rotor sweep writes them out):
+    stream.start(study) once loaded, then stream.block(study, summary, block, columns)."""
+    study = load_source(source, flight, overrides)
+    if stream is not None:
+        stream.start(study)
+    summary = SweepSummary(axes)
+    rows, keys = [], []
+    for block in solve_axial_blocks(study, block_points=block_points, **axes):
+        columns = block.columns()
+        keys = list(block.keys)
+        summary.add(block, columns)
+        if stream is None:
+            rows.extend(dict(zip(columns, values)) for values in zip(*columns.values()))
+        else:
+            stream.block(study, summary, block, columns)
+    return RotorRun(source_label(source), rows, keys,
+                    messages=warning_lines(list(study.warnings) + summary.warnings(study)),
+                    not_converged=summary.points - summary.converged, study=study, result=summary)

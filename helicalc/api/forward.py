@@ -14,7 +14,9 @@ import math
 import numpy as np
 
 from helicalc.api.performance import PerformanceResult, _atmosphere, _describe, _grid, _size, _validated
+from helicalc.api.run import load_source, performance_run
 from helicalc.atmosphere import GRAVITY
+from helicalc.batch import RotorRun
 from helicalc.config.build import RPM_TO_RAD_S, Study
 from helicalc.config.errors import ConfigError
 from helicalc.results import output_columns, plain
@@ -252,3 +254,41 @@ def disc(study: Study, speed_m_s, trim: str = "none", thrust_n=None, weight_kg=N
                     "reversed_flow": bool(el["reversed"][k, j, i]), "stalled": bool(el["stalled"][k, j, i]),
                 })
     return rows, solution_rows(study, sol), sol
+
+
+# ----------------------------------------------------------------------------- one rotor's run
+
+def forward_run(source, speed_m_s=None, shaft_angle_deg=None, collective_deg=None, cyclic_lon_deg=None,
+                cyclic_lat_deg=None, altitude_m=None, trim="none", thrust_n=None, flight=None,
+                overrides: dict | None = None, progress=None) -> RotorRun:
+    """`helicalc forward` of one rotor (forward; progress(done, total) as there)."""
+    study = load_source(source, flight, overrides)
+    return performance_run(source, study, forward(
+        study, speed_m_s=speed_m_s, shaft_angle_deg=shaft_angle_deg, collective_deg=collective_deg,
+        cyclic_lon_deg=cyclic_lon_deg, cyclic_lat_deg=cyclic_lat_deg, altitude_m=altitude_m, trim=trim,
+        thrust_n=thrust_n, progress=progress))
+
+
+def power_curve_summary_line(summary: dict) -> str:
+    """The one-line summary of a power curve (for stderr): minimum-power and best-range speeds,
+    the top speed and what limits it."""
+    def speed(v):
+        return "-" if v is None else f"{v:.1f} m/s"
+
+    top, limit = summary["max_speed_m_s"], summary["max_speed_limit"]
+    return (f"minimum power {speed(summary['min_power_speed_m_s'])}"
+            + (f" ({summary['min_power_w'] / 1000:.1f} kW)" if summary["min_power_w"] else "")
+            + f"; best range {speed(summary['best_range_speed_m_s'])}; maximum speed "
+            + (f"{speed(top)}, limited by {limit}" if top is not None else f"not reached ({limit})"))
+
+
+def power_curve_run(source, speed_m_s, weight_kg=None, altitude_m=None, climb_rate_m_s=None, flight=None,
+                    overrides: dict | None = None, progress=None) -> RotorRun:
+    """`helicalc power-curve` of one rotor (power_curve; progress(done, total) as there): its
+    points as rows, {"points", "summary"} as its JSON document, the summary line as a note."""
+    study = load_source(source, flight, overrides)
+    result, summary = power_curve(study, speed_m_s, weight_kg, altitude_m, climb_rate_m_s, progress=progress)
+    run = performance_run(source, study, result)
+    run.document = {"points": result.rows, "summary": summary}
+    run.messages.append(f"note: {power_curve_summary_line(summary)}")
+    return run

@@ -15,7 +15,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from helicalc.results import plain
+from helicalc.api.run import load_source, performance_run, warning_lines
 from helicalc.atmosphere import GRAVITY
+from helicalc.batch import RotorRun, source_label
 from helicalc.config.build import RPM_TO_RAD_S, Study
 from helicalc.config.errors import ConfigError
 from helicalc.config.schema import PerformanceGrid
@@ -373,3 +375,54 @@ def check(study: Study, weight_kg: float | None = None) -> CheckResult:
     how = {k: (v[0] if isinstance(v, list) else v) for k, v in
            described(study, cond.density, cond.omega, cond.climb_rate, cond.speed_of_sound).items()}
     return CheckResult(rows, condition, outside, design_warnings(study, solution, 0, weight_kg), described=how)
+
+
+# ----------------------------------------------------------------------------- one rotor's run
+
+def trim_run(source, weight_kg, altitude_m=None, climb_rate_m_s=None, download_fraction=0.0, flight=None,
+             overrides: dict | None = None) -> RotorRun:
+    """`helicalc trim` of one rotor (trim)."""
+    study = load_source(source, flight, overrides)
+    return performance_run(source, study, trim(study, weight_kg, altitude_m, climb_rate_m_s, download_fraction))
+
+
+def ceiling_run(source, weight_kg, download_fraction=0.0, flight=None, overrides: dict | None = None) -> RotorRun:
+    """`helicalc ceiling` of one rotor (ceiling)."""
+    study = load_source(source, flight, overrides)
+    return performance_run(source, study, ceiling(study, weight_kg, download_fraction))
+
+
+def autorotation_run(source, collective_deg=None, altitude_m=None, flight=None,
+                     overrides: dict | None = None) -> RotorRun:
+    """`helicalc autorotation` of one rotor (autorotation)."""
+    study = load_source(source, flight, overrides)
+    return performance_run(source, study, autorotation(study, collective_deg, altitude_m))
+
+
+def check_document(study, result) -> dict:
+    """The JSON object of `helicalc check`: the rotor, the condition, the checks."""
+    f = study.flight
+    return {"rotor": study.rotor.name, "airfoil": study.airfoil_label, "condition": result.condition,
+            "altitude_m": f.altitude, "rpm": float(f.omega) / RPM_TO_RAD_S, "outside": result.outside,
+            "checks": [{k: r[k] for k in CHECK_KEYS} for r in result.rows], **result.described}
+
+
+def check_run(source, weight_kg=None, flight=None, overrides: dict | None = None) -> RotorRun:
+    """`helicalc check` of one rotor: its design-check rows (the check's own ``source``, where
+    its typical range comes from, is ``reference`` here: a batch's ``source`` is the rotor's),
+    the JSON object of the single check, and in ``outside`` the checks outside their typical
+    ranges (the design-table warnings)."""
+    study = load_source(source, flight, overrides)
+    result = check(study, weight_kg)
+    run = RotorRun(source_label(source), keys=[("reference" if k == "source" else k) for k in CHECK_KEYS],
+                   messages=warning_lines(study.warnings), study=study, result=result)
+    if result.status != "ok":
+        kind = "warning" if result.status == "not converged" and weight_kg is None else "error"
+        run.messages.append(f"{kind}: {result.reason}; nothing to check")
+        run.not_converged, run.no_solution = (1, 0) if result.status == "not converged" else (0, 1)
+        return run
+    run.rows = [{("reference" if k == "source" else k): v for k, v in row.items()} for row in result.rows]
+    run.document = check_document(study, result)
+    run.messages += warning_lines(result.warnings)
+    run.outside = list(result.warnings)
+    return run

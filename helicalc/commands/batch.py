@@ -1,30 +1,22 @@
-"""Several rotors in one call: the command-line side of a batch (helicalc.batch).
+"""A rotor command's one path: one rotor, or several rotors in one call (helicalc.batch).
 
-A rotor command joins batching in three steps (hover, climb, sweep, trim, ceiling,
-autorotation and check do; `check` has `--fail-on warning`, BatchOptions(...,
-fail_on_warning=True), where the others have --require):
-
-1. its rotor argument is ``rotors: list[Path] | None = RotorsArg`` and it takes the batch
-   options ``jobs: int | None = JobsOpt, fail_fast: bool = FailFastOpt,
-   require: list[str] | None = RequireOpt, junit: str | None = JunitOpt,
-   markdown: str | None = MarkdownOpt``;
-2. ``batch = BatchOptions(jobs, fail_fast, require, junit, markdown)``; when
-   ``batch.wanted(rotors)``, it calls ``run_batch_command(name, rotors, work, batch, json_out,
-   csv_out, table_columns, gate_keys)`` with its work function (helicalc.api.runs, under
-   functools.partial) and returns;
-3. otherwise its one-rotor path runs with ``single(rotors)``, as before.
-
-The batch form (used with several rotors, or with any batch option) writes every rotor's
-records with ``source`` first: one JSON list, one CSV header, one table grouped by rotor.
-A rotor with bad input gets its one line on stderr and no records; the batch goes on (or
-stops, with --fail-fast) and ends with the worst exit code (common.worst_exit).
+Each rotor command (hover, climb, sweep, trim, ceiling, autorotation, check, forward,
+power-curve) has a run function in helicalc.api (source -> helicalc.batch.RotorRun:
+api/run.py lists them) and calls ``run_rotor_command(name, options, work, columns,
+gate_keys, one)`` with it under functools.partial. With several rotors, or any batch
+option (``--jobs``, ``--fail-fast``, ``--require``, ``--junit``, ``--markdown``; check's
+``--fail-on warning``), that is the batch form: every rotor's records with ``source``
+first, one JSON list, one CSV header, one table grouped by rotor; a rotor with bad input
+gets its one line on stderr and no records; the batch goes on (or stops, with
+--fail-fast) and ends with the worst exit code (common.worst_exit). Otherwise the one
+rotor's run is solved here and ``one(run)`` writes it (its own tables and messages) and
+gives the exit code.
 """
 
 from __future__ import annotations
 
 import sys
 from contextlib import closing
-from pathlib import Path
 
 import typer
 
@@ -39,10 +31,6 @@ from helicalc.commands.common import (
     worst_exit,
 )
 from helicalc.commands.options import JOBS, JUNIT, MARKDOWN, REQUIRE, BatchOptions, bad_value, check_option
-
-def single(rotors) -> Path | None:
-    """The one rotor of a command that is not a batch (None: the bundled default)."""
-    return rotors[0] if rotors else None
 
 
 def refuse_in_batch(option: str, given: bool) -> None:
@@ -115,6 +103,35 @@ def verdict_exit(verdict) -> int:
 
 
 SOURCE_KEY = "source"
+
+
+def run_rotor_command(command: str, options, work, table_columns, allowed_keys, one, around=None,
+                      **single) -> None:
+    """A rotor command, one rotor or a batch (the module's docstring). options: the
+    command's CommandOptions; work: source -> RotorRun; table_columns, allowed_keys: the
+    batch table's columns after ``source`` and the keys --require may name (gate_keys).
+    One rotor: work(rotor, **single) inside the context manager around (a progress bar, an
+    output being streamed), then one(run) writes it and returns the exit code."""
+    from contextlib import nullcontext
+
+    batch = options.batch
+    if batch.wanted(options.rotors):
+        run_batch_command(command, options.rotors, work, batch, options.json_out, options.csv_out, table_columns,
+                          allowed_keys)
+        return
+    with around if around is not None else nullcontext():
+        run = work(options.rotor, **single)
+    code = one(run)
+    if code:
+        raise typer.Exit(code)
+
+
+def show_messages(run) -> None:
+    """A run's messages on stderr, as they are (one rotor: no source to name)."""
+    from helicalc.render import message
+
+    for line in run.messages:
+        message(line)
 
 
 def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out: bool, csv_out: str | None,

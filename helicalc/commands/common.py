@@ -201,8 +201,10 @@ class Progress:
     """A rich progress bar on stderr, only at a terminal and only for long sweeps."""
 
     def __init__(self, total: int, min_points: int = PROGRESS_MIN_POINTS):
-        self.bar = None
-        if total >= min_points and sys.stderr is not None and sys.stderr.isatty():
+        self.bar, self.total, self.min_points = None, total, min_points
+
+    def __enter__(self):
+        if self.total >= self.min_points and sys.stderr is not None and sys.stderr.isatty():
             from rich.console import Console
             from rich.progress import Progress
 
@@ -210,9 +212,7 @@ class Progress:
             # redirect stdout into its console on stderr
             self.bar = Progress(console=Console(file=sys.stderr), transient=True, redirect_stdout=False,
                                 redirect_stderr=False)
-            self.task = self.bar.add_task("solving", total=total)
-
-    def __enter__(self):
+            self.task = self.bar.add_task("solving", total=self.total)
         if self.bar:
             self.bar.start()
         return self

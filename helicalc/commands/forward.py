@@ -15,7 +15,7 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.batch import gate_keys, run_batch_command
+from helicalc.commands.batch import gate_keys, run_rotor_command, show_messages
 from helicalc.commands.common import (
     EXIT_NO_EXTRA,
     FORWARD_PROGRESS_MIN_POINTS,
@@ -26,6 +26,7 @@ from helicalc.commands.common import (
     header,
     load,
     summarised_instead_of_table,
+    warn_all,
 )
 from helicalc.commands.options import (
     ALTITUDE,
@@ -53,7 +54,7 @@ from helicalc.commands.options import (
     WEIGHT,
     command,
 )
-from helicalc.commands.performance import _finish, _message
+from helicalc.commands.performance import _message, outcome
 
 forward_app = typer.Typer()
 
@@ -85,10 +86,12 @@ def _columns(keys):
     return [known.get(k) or extra[k] for k in keys]
 
 
-def _batch(name, rotors, work, batch, json_out, csv_out, table_keys) -> None:
-    """A forward command's batch: its table and gate keys from the forward-flight columns."""
-    run_batch_command(name, rotors, work, batch, json_out, csv_out, _columns(table_keys),
-                      gate_keys(_columns(GATE_KEYS)))
+def _run(name, options, work, table_keys, one, points: int) -> None:
+    """A forward command on its rotors (run_rotor_command): the batch's table and gate keys
+    from the forward-flight columns; one rotor with a progress bar over its points."""
+    progress = Progress(points, FORWARD_PROGRESS_MIN_POINTS)
+    run_rotor_command(name, options, work, _columns(table_keys), gate_keys(_columns(GATE_KEYS)), one,
+                      around=progress, progress=progress)
 
 
 def _emit(rows, keys, columns, title, json_out, csv_out) -> None:
@@ -133,8 +136,7 @@ def forward(options):
     Speed, shaft angle and collective take a value or a range a:b[:step] (a grid,
     speed outermost). Conventions: README, "Conventions".
     """
-    from helicalc.api.forward import TRIM_CHOICES
-    from helicalc.api.forward import forward as solve_forward
+    from helicalc.api.forward import TRIM_CHOICES, forward_run
 
     trim = options.trim
     if trim not in TRIM_CHOICES:
@@ -146,19 +148,18 @@ def forward(options):
                                  param_hint=options.name("collective"))
     grid = options.keyed("speed", "shaft_angle", "collective", "cyclic_lon", "cyclic_lat", "altitude", "trim",
                          "thrust")
-    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
-    if batch.wanted(options.rotors):
-        from helicalc.api import runs
+    work = partial(forward_run, **grid, flight=options.flight, overrides=options.overrides())
+    _run("forward", options, work, FORWARD_TABLE_KEYS, partial(_one_forward, json_out=options.json_out,
+                                                               csv_out=options.csv_out), _grid_size(grid))
 
-        work = partial(runs.forward, **grid, flight=options.flight, overrides=options.overrides())
-        _batch("forward", options.rotors, work, batch, json_out, csv_out, FORWARD_TABLE_KEYS)
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    with Progress(_grid_size(grid), FORWARD_PROGRESS_MIN_POINTS) as progress:
-        result = solve_forward(study, **grid, progress=progress)
-    _emit(result.rows, result.keys, _columns(FORWARD_TABLE_KEYS), _title(study, "forward flight"), json_out,
+
+def _one_forward(run, json_out, csv_out) -> int:
+    """forward of one rotor: its table of points."""
+    show_messages(run)
+    result = run.result
+    _emit(result.rows, result.keys, _columns(FORWARD_TABLE_KEYS), _title(run.study, "forward flight"), json_out,
           csv_out)
-    _finish(result, "no wind-tunnel trim")
+    return outcome(result, "no wind-tunnel trim")
 
 
 @forward_app.command("power-curve")
@@ -175,31 +176,31 @@ def power_curve(options):
     [engine] the tail rotor's power, the losses and the power available are added.
     JSON: {"points": [...], "summary": {...}}.
     """
-    from helicalc import render
-    from helicalc.api.forward import power_curve as solve_curve
+    from helicalc.api.forward import power_curve_run
 
     speeds = options.parsed("speed")
-    weight_kg, altitude, vz = options.weight_kg, options.altitude, options.vz
-    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
-    if batch.wanted(options.rotors):
-        from helicalc.api import runs
+    work = partial(power_curve_run, speed_m_s=speeds, weight_kg=options.weight_kg, altitude_m=options.altitude,
+                   climb_rate_m_s=options.vz, flight=options.flight, overrides=options.overrides())
+    _run("power-curve", options, work, CURVE_TABLE_KEYS, partial(_one_curve, json_out=options.json_out,
+                                                                 csv_out=options.csv_out), len(speeds))
 
-        work = partial(runs.power_curve, speed_m_s=speeds, weight_kg=weight_kg, altitude_m=altitude,
-                       climb_rate_m_s=vz, flight=options.flight, overrides=options.overrides())
-        _batch("power-curve", options.rotors, work, batch, json_out, csv_out, CURVE_TABLE_KEYS)
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    with Progress(len(speeds), FORWARD_PROGRESS_MIN_POINTS) as progress:
-        result, summary = solve_curve(study, speeds, weight_kg, altitude, vz, progress=progress)
+
+def _one_curve(run, json_out, csv_out) -> int:
+    """power-curve of one rotor: its points (JSON: with the summary), the summary line."""
+    from helicalc import render
+    from helicalc.api.forward import power_curve_summary_line
+
+    study, result, summary = run.study, run.result, run.document["summary"]
+    warn_all(study.warnings)
     if json_out:
         render.write_output(json.dumps({"points": result.rows, "summary": summary}, indent=2) + "\n", "-")
     else:
         _emit(result.rows, result.keys, _columns(CURVE_TABLE_KEYS), _title(study, "power curve (trimmed)"),
               False, csv_out)
-    from helicalc.api.runs import power_curve_summary_line
-
     _message(power_curve_summary_line(summary))
-    _finish(result, "no trim")
+    for line in result.explanations:
+        _message(f"error: {line}")
+    return outcome(result, "no trim")
 
 
 @forward_app.command()

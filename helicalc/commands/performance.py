@@ -22,8 +22,8 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.batch import gate_keys, run_batch_command
-from helicalc.commands.common import EXIT_NO_SOLUTION, EXIT_NOT_CONVERGED, handles_input_errors, header, load
+from helicalc.commands.batch import gate_keys, run_rotor_command, show_messages
+from helicalc.commands.common import EXIT_NO_SOLUTION, EXIT_NOT_CONVERGED, handles_input_errors, header
 from helicalc.commands.options import (
     ALTITUDE,
     BATCH,
@@ -82,29 +82,29 @@ def _write(rows, keys, columns, title, json_out, csv_out, single_ok=None):
     render.print_row_table(title, rows, columns, sys.stdout)
 
 
-def _finish(result, what: str) -> None:
-    """The explanations, summary messages and the exit code (3 wins over 4)."""
-    for line in result.explanations:
-        _message(f"error: {line}")
+def outcome(result, what: str) -> int:
+    """The summary messages of a PerformanceResult's points and the exit code (3 wins over 4);
+    what: why a point has no solution."""
     total = len(result.rows)
     if result.not_converged:
         _message(f"warning: {result.not_converged} of {total} point(s) did not converge; "
                  "their values are left blank (null in JSON)")
-        raise typer.Exit(EXIT_NOT_CONVERGED)
+        return EXIT_NOT_CONVERGED
     if result.no_solution:
         if total > 1:
             _message(f"error: {result.no_solution} of {total} point(s) have no solution ({what}); "
                      "their values are left blank (null in JSON), their status says why")
-        raise typer.Exit(EXIT_NO_SOLUTION)
+        return EXIT_NO_SOLUTION
+    return 0
 
 
-def _batch(name: str, rotors, work, batch, json_out, csv_out, table_keys) -> None:
-    """A performance command's batch: its table columns and gate keys from the performance
-    columns (render.PERFORMANCE_COLUMNS)."""
+def _run(name: str, options, work, table_keys, one) -> None:
+    """A performance command on its rotors (run_rotor_command): the batch's table columns and
+    gate keys from the performance columns (render.PERFORMANCE_COLUMNS)."""
     from helicalc import render
 
-    run_batch_command(name, rotors, work, batch, json_out, csv_out, render.performance_columns(table_keys),
-                      gate_keys(render.PERFORMANCE_COLUMNS.values()))
+    run_rotor_command(name, options, work, render.performance_columns(table_keys),
+                      gate_keys(render.PERFORMANCE_COLUMNS.values()), one)
 
 
 # ----------------------------------------------------------------------------- trim
@@ -128,21 +128,24 @@ def trim(options):
     Exit code 4 when no collective up to stall lifts the weight (or the tail
     rotor cannot balance the torque); the point's status says which.
     """
-    from helicalc import render
-    from helicalc.api import performance, runs
+    from helicalc.api.performance import trim_run
 
     axes = options.keyed("weight_kg", "altitude", "vz")
     swept = [k for k in ("weight_kg", "altitude_m", "climb_rate_m_s") if axes[k] is not None and len(axes[k]) > 1]
-    batch, json_out, csv_out, download = options.batch, options.json_out, options.csv_out, options.download
-    if batch.wanted(options.rotors):
-        work = partial(runs.trim, weight_kg=axes["weight_kg"], altitude_m=axes["altitude_m"],
-                       climb_rate_m_s=axes["climb_rate_m_s"], download_fraction=download, flight=options.flight,
-                       overrides=options.overrides())
-        table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + list(TRIM_TABLE_KEYS)
-        _batch("trim", options.rotors, work, batch, json_out, csv_out, table)
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    result = performance.trim(study, axes["weight_kg"], axes["altitude_m"], axes["climb_rate_m_s"], download)
+    work = partial(trim_run, weight_kg=axes["weight_kg"], altitude_m=axes["altitude_m"],
+                   climb_rate_m_s=axes["climb_rate_m_s"], download_fraction=options.download, flight=options.flight,
+                   overrides=options.overrides())
+    table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + list(TRIM_TABLE_KEYS)
+    _run("trim", options, work, table, partial(_one_trim, swept=swept, json_out=options.json_out,
+                                               csv_out=options.csv_out))
+
+
+def _one_trim(run, swept, json_out, csv_out) -> int:
+    """trim of one rotor: the quantity table of one point, the table of a grid."""
+    from helicalc import render
+
+    show_messages(run)
+    study, result = run.study, run.result
     rows, keys = result.rows, result.keys
     if len(rows) == 1:
         columns = [c for c in render.performance_columns(keys) if c.key not in ("converged",)]
@@ -155,7 +158,7 @@ def trim(options):
         title = f"trim: {header(study)}"
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["status"] == "trimmed" if len(rows) == 1 else None)
-    _finish(result, "no trim below stall, main or tail rotor")
+    return outcome(result, "no trim below stall, main or tail rotor")
 
 
 # ----------------------------------------------------------------------------- ceiling
@@ -176,18 +179,20 @@ def ceiling(options):
     Exit code 4 when there is no ceiling in 0 to 20000 m (no hover at sea
     level, or power to spare at 20000 m).
     """
-    from helicalc import render
-    from helicalc.api import performance, runs
+    from helicalc.api.performance import ceiling_run
 
-    weights = options.parsed("weight_kg")
-    batch, json_out, csv_out, download = options.batch, options.json_out, options.csv_out, options.download
-    if batch.wanted(options.rotors):
-        work = partial(runs.ceiling, weight_kg=weights, download_fraction=download, flight=options.flight,
-                       overrides=options.overrides())
-        _batch("ceiling", options.rotors, work, batch, json_out, csv_out, CEILING_TABLE_KEYS)
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    result = performance.ceiling(study, weights, download)
+    work = partial(ceiling_run, weight_kg=options.parsed("weight_kg"), download_fraction=options.download,
+                   flight=options.flight, overrides=options.overrides())
+    _run("ceiling", options, work, CEILING_TABLE_KEYS, partial(_one_ceiling, json_out=options.json_out,
+                                                               csv_out=options.csv_out))
+
+
+def _one_ceiling(run, json_out, csv_out) -> int:
+    """ceiling of one rotor: the quantity table of one weight, the table of several."""
+    from helicalc import render
+
+    show_messages(run)
+    study, result = run.study, run.result
     rows, keys = result.rows, result.keys
     f, engine = study.flight, study.engine
     title = (f"hover ceiling, out of ground effect: {header(study)}\n"
@@ -199,7 +204,7 @@ def ceiling(options):
         columns = render.performance_columns(k for k in CEILING_TABLE_KEYS if k != "tail_rotor_power_w" or k in keys)
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["ceiling_m"] is not None if len(rows) == 1 else None)
-    _finish(result, "no ceiling in 0 to 20000 m")
+    return outcome(result, "no ceiling in 0 to 20000 m")
 
 
 # ----------------------------------------------------------------------------- autorotation
@@ -217,22 +222,25 @@ def autorotation(options):
     power is zero, and the thrust there (the weight it carries). Exit code 4
     when the power stays positive down to V_z = -0.35 Omega R.
     """
-    from helicalc import render
-    from helicalc.api import performance, runs
+    from helicalc.api.performance import autorotation_run
 
     axes = options.keyed("collective", "altitude")
     several_altitudes = axes["altitude_m"] is not None and len(axes["altitude_m"]) > 1
     table = (["collective_deg"] + (["altitude_m"] if several_altitudes else [])
              + ["status", "descent_rate_m_s", "vz_over_vh", "supported_weight_kg", "power_w", "flow_state",
                 "empirical"])
-    batch, json_out, csv_out = options.batch, options.json_out, options.csv_out
-    if batch.wanted(options.rotors):
-        work = partial(runs.autorotation, collective_deg=axes["collective_deg"], altitude_m=axes["altitude_m"],
-                       flight=options.flight, overrides=options.overrides())
-        _batch("autorotation", options.rotors, work, batch, json_out, csv_out, table)
-        return
-    study = load(options.rotor, options.flight, **options.overrides())
-    result = performance.autorotation(study, axes["collective_deg"], axes["altitude_m"])
+    work = partial(autorotation_run, collective_deg=axes["collective_deg"], altitude_m=axes["altitude_m"],
+                   flight=options.flight, overrides=options.overrides())
+    _run("autorotation", options, work, table, partial(_one_autorotation, table=table, json_out=options.json_out,
+                                                       csv_out=options.csv_out))
+
+
+def _one_autorotation(run, table, json_out, csv_out) -> int:
+    """autorotation of one rotor: the quantity table of one point, the table of several."""
+    from helicalc import render
+
+    show_messages(run)
+    study, result = run.study, run.result
     rows, keys = result.rows, result.keys
     title = (f"vertical autorotation: {header(study)}\n{_rpm(study.flight.omega):.6g} rpm, "
              f"ISA{study.flight.isa_offset:+g} K")
@@ -242,9 +250,7 @@ def autorotation(options):
         columns = render.performance_columns(table)
     _write(rows, keys, columns, title, json_out, csv_out,
            single_ok=rows[0]["climb_rate_m_s"] is not None if len(rows) == 1 else None)
-    for note in result.notes:
-        _message(note)
-    _finish(result, "power positive down to V_z = -0.35 Omega R")
+    return outcome(result, "power positive down to V_z = -0.35 Omega R")
 
 
 # ----------------------------------------------------------------------------- design checks
@@ -265,32 +271,31 @@ def check(options):
     lifts --weight-kg. Several rotors: a batch.
     """
     from helicalc import render
-    from helicalc.api import performance, runs
+    from helicalc.api.performance import check_run
 
     if options.fail_on not in (None, "warning"):
         raise typer.BadParameter(f"must be warning (got {options.fail_on!r})", param_hint=options.name("fail_on"))
-    weight_kg, json_out, csv_out, batch = options.weight_kg, options.json_out, options.csv_out, options.batch
-    overrides = options.overrides(collective_deg=None if weight_kg is not None else options.collective,
-                                  climb_rate_m_s=0.0)
-    if batch.wanted(options.rotors):
-        work = partial(runs.check, weight_kg=weight_kg, flight=options.flight, overrides=overrides)
-        columns = [render.Column("reference", "reference", "", "") if c.key == "source" else c
-                   for c in render.DESIGN_CHECK_COLUMNS]
-        run_batch_command("check", options.rotors, work, batch, json_out, csv_out, columns, [])
-        return
-    study = load(options.rotor, options.flight, **overrides)
-    result = performance.check(study, weight_kg)
+    weight_kg = options.weight_kg
+    work = partial(check_run, weight_kg=weight_kg, flight=options.flight, overrides=options.overrides(
+        collective_deg=None if weight_kg is not None else options.collective, climb_rate_m_s=0.0))
+    columns = [render.Column("reference", "reference", "", "") if c.key == "source" else c
+               for c in render.DESIGN_CHECK_COLUMNS]
+    run_rotor_command("check", options, work, columns, [], partial(_one_check, json_out=options.json_out,
+                                                                   csv_out=options.csv_out))
+
+
+def _one_check(run, json_out, csv_out) -> int:
+    """check of one rotor: its JSON object, CSV rows or table of checks."""
+    from helicalc import render
+    from helicalc.api.performance import CHECK_KEYS, check_document
+
+    show_messages(run)
+    study, result = run.study, run.result
     if result.status != "ok":
-        if result.status == "not converged" and weight_kg is None:
-            _message(f"warning: {result.reason}; nothing to check")
-        else:
-            _message(f"error: {result.reason}; nothing to check")
-        raise typer.Exit(EXIT_NOT_CONVERGED if result.status == "not converged" else EXIT_NO_SOLUTION)
-    rows, keys = result.rows, performance.CHECK_KEYS
-    f = study.flight
-    if render.emit(runs.check_document(study, result), rows, keys, json_out, csv_out):
+        return EXIT_NOT_CONVERGED if result.status == "not converged" else EXIT_NO_SOLUTION
+    rows, f = result.rows, study.flight
+    if render.emit(check_document(study, result), rows, CHECK_KEYS, json_out, csv_out):
         title = (f"design check: {header(study)}\n{result.condition}, altitude {f.altitude:g} m, "
                  f"{_rpm(f.omega):.6g} rpm; {result.outside} of {len(rows)} outside the typical ranges")
         render.print_row_table(title, rows, render.DESIGN_CHECK_COLUMNS, sys.stdout)
-    for line in result.warnings:
-        _message(f"warning: {line}")
+    return 0
