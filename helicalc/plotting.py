@@ -29,7 +29,7 @@ def flow_states_figure(rows, measured, path, title="flow states of axial flight"
     matplotlib infers from the suffix): helicalc's curve from rows (render.STATES keys),
     momentum theory's branches, the flow-state regions shaded (helicalc.theory.descent
     thresholds), V_z + V_i = 0 (ideal autorotation), and the Castles & Gray run-4
-    measurements from measured (commands.theory.castles_gray_rows) with descent as negative
+    measurements from measured (helicalc.api.theory.castles_gray_rows) with descent as negative
     V_z / v_h. Raises ImportError without matplotlib, OSError if path cannot be written."""
     import numpy as np
 

@@ -331,7 +331,7 @@ THRUST_N = declare("thrust_n", "--thrust-n", "Rotor thrust [N] (instead of --wei
 POWER_W = declare("power_w", "--power-w", "Measured or computed shaft power [W]: figure of merit and power loading.",
                   float | None)
 TIP_PITCH = declare("tip_pitch_deg", "--tip-pitch", "Tip pitch theta_t of the ideally twisted blade [deg] "
-                    "(default: 0.75 x the collective).", float | None)
+                    "(default: 0.75 x the collective).", float | None, key="tip_pitch_deg")
 LIFT_SLOPE = declare("lift_slope", "--lift-slope", "Lift-curve slope a [1/rad] (default: the polar's at 0.75 R).",
                      float | None)
 RATIO = declare("ratios", "--ratio", "V_z / v_h values: a:b[:step] or a value.", str, "-3:1:0.1", role=RANGE)
