@@ -256,6 +256,19 @@ def disc(study: Study, speed_m_s, trim: str = "none", thrust_n=None, weight_kg=N
     return rows, solution_rows(study, sol), sol
 
 
+def disc_shares(rows: list[dict], points: list[dict]) -> list[dict]:
+    """Each point of a disc map (disc's records) with the shares of its elements [-] that
+    are stalled (stalled_share) and in reversed flow (reversed_share); None for a point
+    with no map."""
+    shown = []
+    for point in points:
+        mine = [r for r in rows if r["speed_m_s"] == point["speed_m_s"]]
+        n = max(len(mine), 1)
+        shown.append(dict(point, stalled_share=sum(r["stalled"] for r in mine) / n if mine else None,
+                          reversed_share=sum(r["reversed_flow"] for r in mine) / n if mine else None))
+    return shown
+
+
 # ----------------------------------------------------------------------------- one rotor's run
 
 def forward_run(source, speed_m_s=None, shaft_angle_deg=None, collective_deg=None, cyclic_lon_deg=None,

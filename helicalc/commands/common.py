@@ -111,6 +111,17 @@ def check_grid_size(axes: dict, what: str = "sweep") -> int:
     return total
 
 
+def check_plot_extra(plot) -> None:
+    """A --plot given without matplotlib installed: one line on stderr, EXIT_NO_EXTRA."""
+    if plot is None:
+        return
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        error(PLOT_INSTALL_HINT)
+        raise typer.Exit(EXIT_NO_EXTRA) from None
+
+
 def warn(text: str) -> None:
     """A warning for people, on stderr (render.message)."""
     from helicalc.render import message

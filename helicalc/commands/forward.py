@@ -11,17 +11,16 @@ from __future__ import annotations
 import json
 import sys
 from functools import partial
-from pathlib import Path
 
 import typer
 
 from helicalc.commands.batch import gate_keys, run_rotor_command, show_messages
 from helicalc.commands.common import (
-    EXIT_NO_EXTRA,
+    EXIT_NO_SOLUTION,
+    EXIT_NOT_CONVERGED,
     FORWARD_PROGRESS_MIN_POINTS,
-    PLOT_INSTALL_HINT,
     Progress,
-    error,
+    check_plot_extra,
     handles_input_errors,
     header,
     load,
@@ -224,7 +223,7 @@ def disc(options):
     on a terminal summarises each speed instead.
     """
     from helicalc import render
-    from helicalc.api.forward import DISC_COLUMNS
+    from helicalc.api.forward import DISC_COLUMNS, disc_shares
     from helicalc.api.forward import disc as disc_map
 
     trim, plot, json_out, csv_out = options.trim, options.plot, options.json_out, options.csv_out
@@ -232,42 +231,32 @@ def disc(options):
         raise typer.BadParameter(f"must be one of none, wind-tunnel, helicopter (got {trim!r})",
                                  param_hint=options.name("trim"))
     _check_wind_tunnel(options)
-    if plot is not None:
-        try:
-            import matplotlib  # noqa: F401
-        except ImportError:
-            error(PLOT_INSTALL_HINT)
-            raise typer.Exit(EXIT_NO_EXTRA) from None
+    check_plot_extra(plot)
     study = load(options.rotor, options.flight, **options.overrides())
     rows, points, solution = disc_map(study, options.parsed("speed"), **options.keyed(
         "trim", "thrust", "weight_kg", "shaft_angle", "collective", "cyclic_lon", "cyclic_lat", "altitude"))
-    keys = [k for k, _ in DISC_COLUMNS]
     if plot is not None:
         from helicalc.commands.disc_plot import plot_disc
 
         plot_disc(solution, plot)
     if json_out or csv_out is not None:
-        render.emit(rows, rows, keys, json_out, csv_out)
+        render.emit(rows, rows, [k for k, _ in DISC_COLUMNS], json_out, csv_out)
     if not json_out and csv_out != "-":
-        columns = [render.Column("speed_m_s", "speed", "m/s", ".4g"),
-                   render.Column("advance_ratio", "mu", "-", ".4f"),
-                   render.Column("stalled_share", "stalled share of disc", "-", ".3f"),
-                   render.Column("reversed_share", "reversed-flow share", "-", ".3f"),
-                   render.Column("max_retreating_incidence_deg", "max retreating alpha", "deg", ".4g"),
-                   render.Column("advancing_tip_mach", "advancing tip Mach", "-", ".4f"),
-                   render.Column("converged", "converged", "", "")]
-        shown = []
-        for point in points:
-            mine = [r for r in rows if r["speed_m_s"] == point["speed_m_s"]]
-            n = max(len(mine), 1)
-            shown.append(dict(point, stalled_share=sum(r["stalled"] for r in mine) / n if mine else None,
-                              reversed_share=sum(r["reversed_flow"] for r in mine) / n if mine else None))
-        render.print_row_table(_title(study, "disc map"), shown, columns, sys.stdout)
+        render.print_row_table(_title(study, "disc map"), disc_shares(rows, points), _disc_columns(), sys.stdout)
     bad = sum(not p["converged"] for p in points)
     if bad:
-        from helicalc.commands.common import EXIT_NO_SOLUTION, EXIT_NOT_CONVERGED
-
         what = "have no trim" if trim != "none" else "did not converge"
         _message(f"{'error' if trim != 'none' else 'warning'}: {bad} of {len(points)} speed(s) {what}; "
                  "no map for them")
         raise typer.Exit(EXIT_NO_SOLUTION if trim != "none" else EXIT_NOT_CONVERGED)
+
+
+def _disc_columns():
+    """The columns of the disc map's table: one row per speed."""
+    from helicalc.render import Column
+
+    return [Column("speed_m_s", "speed", "m/s", ".4g"), Column("advance_ratio", "mu", "-", ".4f"),
+            Column("stalled_share", "stalled share of disc", "-", ".3f"),
+            Column("reversed_share", "reversed-flow share", "-", ".3f"),
+            Column("max_retreating_incidence_deg", "max retreating alpha", "deg", ".4g"),
+            Column("advancing_tip_mach", "advancing tip Mach", "-", ".4f"), Column("converged", "converged", "", "")]

@@ -18,7 +18,6 @@ from __future__ import annotations
 import math
 import sys
 from functools import partial
-from pathlib import Path
 
 import typer
 

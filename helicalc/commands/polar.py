@@ -23,7 +23,7 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.common import error, handles_input_errors
+from helicalc.commands.common import error, handles_input_errors, warn_all
 from helicalc.commands.options import ALPHA, MACH, OUTPUT, REYNOLDS, Opt, check_option, command
 
 polar_app = typer.Typer(help="Section polars: list the bundled ones, show one, convert between formats.",
@@ -71,22 +71,13 @@ def _mach_text(lo: float, hi: float) -> str:
     return f"{lo:g}" if lo == hi else f"{lo:g} to {hi:g}"
 
 
-def _load_set(reference: str):
-    from helicalc.airfoil.library import load_polar_set
-
-    return load_polar_set(reference, Path.cwd())
-
-
 def _table_at(polar_set, reynolds: float | None):
     """The TablePolar at reynolds, warnings printed for Re outside or ignored."""
-    from helicalc.airfoil.reynolds import polar_for_reynolds, reynolds_warning
-    from helicalc.render import message
+    from helicalc.api.polar import table_at
 
-    if reynolds is not None:
-        warning = reynolds_warning(polar_set, reynolds)
-        if warning:
-            message(f"warning: {warning}")
-    return polar_for_reynolds(polar_set, reynolds)
+    table, warnings = table_at(polar_set, reynolds)
+    warn_all(warnings)
+    return table
 
 
 @polar_app.command("list")
@@ -122,28 +113,16 @@ def list_polars(options):
 @command(POLAR, MACH, ALPHA, REYNOLDS, *OUTPUT)
 def show(options):
     """C_L, C_D and C_L/C_D against incidence at one Mach number."""
-    import numpy as np
-
     from helicalc import render
-    from helicalc.airfoil.polar import mach_warning
+    from helicalc.api.polar import polar_curve
 
-    json_out, csv_out, mach, reynolds = options.json_out, options.csv_out, options.mach, options.reynolds
+    json_out, csv_out = options.json_out, options.csv_out
     alphas = check_option(options.parsed("alpha"), options.name("alpha"), ge=-180, le=180)
     options.check("mach", ge=0, lt=1)
     options.check("reynolds", gt=0)
-    polar_set = _load_set(options.polar)
-    table = _table_at(polar_set, reynolds)
-    if mach is None:
-        mach = table.reference_mach if table.mach.size == 1 else float(table.mach[0])
-    warning = mach_warning(table, mach)
-    if warning:
-        render.message(f"warning: {warning}")
-    a = np.radians(np.asarray(alphas, dtype=float))
-    cl, cd = table.coefficients(a, np.full(a.shape, mach))
-    rows = []
-    for alpha_deg, cl_i, cd_i in zip(alphas, cl, cd):
-        ratio = float(cl_i) / float(cd_i) if cd_i != 0 else None
-        rows.append({"alpha_deg": alpha_deg, "cl": float(cl_i), "cd": float(cd_i), "cl_over_cd": ratio})
+    curve = polar_curve(options.polar, alphas, options.mach, options.reynolds, Path.cwd())
+    warn_all(curve.warnings)
+    polar_set, table, mach, rows = curve.polar_set, curve.table, curve.mach, curve.rows
     show_cols, _ = _columns()
     keys = [c.key for c in show_cols]
     if json_out:
@@ -175,18 +154,17 @@ def show(options):
 @command(CONVERT_IN, CONVERT_OUT, CONVERT_REYNOLDS)
 def convert(options):
     """Convert a polar to C81 or native CSV, chosen by OUT's suffix."""
-    import numpy as np
-
     from helicalc import render
-    from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, c81_to_polar, format_c81
+    from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, format_c81
     from helicalc.airfoil.readers import format_csv_polar
+    from helicalc.api.polar import c81_change, load_polar
 
     source, target, reynolds = options.source, options.target, options.reynolds
     kind = CONVERT_FORMATS.get(target.suffix.lower())
     if kind is None:
         raise typer.BadParameter(f"OUT must end in .c81 or .csv, got {target.name!r}", param_hint="OUT")
     options.check("reynolds", gt=0)
-    polar_set = _load_set(source)
+    polar_set = load_polar(source, Path.cwd())
     if kind == "csv":
         if reynolds is not None:
             polar_set = type(polar_set).of(_table_at(polar_set, reynolds))
@@ -208,13 +186,7 @@ def convert(options):
     counts = c81.counts()
     render.message(f"wrote {target} (C81: {counts[0]} Mach number(s), {counts[1]} incidences)")
     if table.alpha.size > counts[1] or table.alpha.size > counts[3]:
-        back = c81_to_polar(c81)
-        worst = [0.0, 0.0]
-        for m in table.mach:
-            m_arr = np.full(table.alpha.shape, m)
-            for k, (orig, new) in enumerate(zip(table.coefficients(table.alpha, m_arr),
-                                                back.coefficients(table.alpha, m_arr))):
-                worst[k] = max(worst[k], float(np.max(np.abs(orig - new))))
+        worst = c81_change(table, c81)
         render.message(f"note: C81 allows {MAX_COUNT} incidences; the table's {table.alpha.size} were "
                        f"subsampled (largest change at the table's incidences: C_L {worst[0]:.2g}, "
                        f"C_D {worst[1]:.2g})")

@@ -16,9 +16,8 @@ import sys
 import typer
 
 from helicalc.commands.common import (
-    EXIT_NO_EXTRA,
     EXIT_NOT_CONVERGED,
-    PLOT_INSTALL_HINT,
+    check_plot_extra,
     flight_summary,
     handles_input_errors,
     header,
@@ -149,7 +148,7 @@ def states_command(options):
 
     check_limits(weight_kg=options.weight_kg)
     ratios = options.parsed("ratios")
-    _check_plot(options.plot)
+    check_plot_extra(options.plot)
     case = load(options.rotor, options.flight, **options.overrides(climb_rate_m_s=0.0))
     states = flow_states(case, ratios, options.weight_kg)
     compare = castles_gray_rows()
@@ -173,16 +172,3 @@ def states_command(options):
         written = plotting.flow_states_figure(states.rows, compare, options.plot,
                                               title=f"{case.rotor.name}: flow states of axial flight")
         render.message(f"plot written to {written}")
-
-
-def _check_plot(plot) -> None:
-    """--plot without matplotlib installed: one line on stderr, exit EXIT_NO_EXTRA."""
-    if plot is None:
-        return
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        from helicalc import render
-
-        render.message(f"error: {PLOT_INSTALL_HINT}")
-        raise typer.Exit(EXIT_NO_EXTRA) from None

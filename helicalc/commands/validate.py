@@ -37,41 +37,70 @@ CASES = Opt("cases", None, "Case names (default: all; see --list).", list[str] |
                                "new FILE, or '-' for stdout."), FAST, LIST)
 def validate(options):
     """Compare helicalc with published rotor measurements (bundled cases)."""
-    from helicalc import render
-    from helicalc.config import ConfigError
-    from helicalc.validation import case_names, load_case_spec, report, run_case
+    from helicalc.validation import case_names, load_case_spec, run_case
 
-    cases, plot, markdown = options.cases, options.plot, options.markdown
-    json_out, csv_out = options.json_out, options.csv_out
     names = case_names()
     if options.list_cases:
         for name in names:
-            spec = load_case_spec(name)
-            typer.echo(f"{name}\t{spec.title}")
+            typer.echo(f"{name}\t{load_case_spec(name).title}")
         return
+    selected = _selected(options.cases, names)
+    _check_plot_extra(options.plot)
+    if options.fast:
+        selected = [n for n in selected if load_case_spec(n).fast]
+    results = [run_case(name) for name in selected]
+    _emit(results, _plots(results, options.plot), options.json_out, options.csv_out, options.markdown)
+    failed = [r.spec.name for r in results if not r.passed]
+    if failed:
+        from helicalc.render import message
+
+        message(f"outside tolerance: {', '.join(failed)}")
+        raise typer.Exit(EXIT_OUTSIDE_TOLERANCE)
+
+
+def _selected(cases, names) -> list[str]:
+    """The cases asked for (default: all); an unknown name is bad input."""
+    from helicalc.config import ConfigError
+
     selected = list(cases) if cases else names
     for name in selected:
         if name not in names:
             raise ConfigError(None, "validate", f"no validation case {name!r} (cases: {', '.join(names)})")
-    if plot is not None:
-        from helicalc.validation.plot import have_matplotlib
+    return selected
 
-        if not have_matplotlib():
-            render.message(f"error: {PLOT_INSTALL_HINT}")
-            raise typer.Exit(EXIT_NO_EXTRA)
-    if options.fast:
-        selected = [n for n in selected if load_case_spec(n).fast]
-    results = [run_case(name) for name in selected]
 
-    images = {}
-    if plot is not None:
-        from helicalc.validation.plot import plot_cases
+def _check_plot_extra(plot) -> None:
+    """--plot without the plot extra: one line on stderr, EXIT_NO_EXTRA."""
+    if plot is None:
+        return
+    from helicalc.validation.plot import have_matplotlib
 
-        try:
-            paths = plot_cases(results, plot)
-        except OSError as exc:
-            raise render.OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
-        images = {name: path for name, path in paths.items()}
+    if not have_matplotlib():
+        from helicalc.render import message
+
+        message(f"error: {PLOT_INSTALL_HINT}")
+        raise typer.Exit(EXIT_NO_EXTRA)
+
+
+def _plots(results, plot) -> dict:
+    """The plot of each case written into the directory plot (None: none): {name: path}."""
+    if plot is None:
+        return {}
+    from helicalc.render import OutputError
+    from helicalc.validation.plot import plot_cases
+
+    try:
+        paths = plot_cases(results, plot)
+    except OSError as exc:
+        raise OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
+    return {name: path for name, path in paths.items()}
+
+
+def _emit(results, images: dict, json_out: bool, csv_out: str | None, markdown: str | None) -> None:
+    """JSON, CSV, Markdown as asked; the tables of the cases unless stdout carries data."""
+    from helicalc import render
+    from helicalc.validation import report
+
     rows = [row for r in results for row in report.point_rows(r)]
     if json_out:
         render.write_output(render.to_json([report.case_json(r) for r in results]), "-")
@@ -88,10 +117,6 @@ def validate(options):
                 f"{a} points assessed, {verdict}; {s} not assessed (tolerance not claimed)",
                 report.point_rows(r), render.VALIDATION, sys.stdout,
             )
-    failed = [r.spec.name for r in results if not r.passed]
-    if failed:
-        render.message(f"outside tolerance: {', '.join(failed)}")
-        raise typer.Exit(EXIT_OUTSIDE_TOLERANCE)
 
 
 def _write_markdown(results, images: dict, target: str) -> None:
