@@ -141,23 +141,31 @@ def trim(options):
 
 def _one_trim(run, swept, json_out, csv_out) -> int:
     """trim of one rotor: the quantity table of one point, the table of a grid."""
+    rows, keys = run.result.rows, run.result.keys
+    title = f"trim: {header(run.study)}"
+    if len(rows) == 1:
+        r = rows[0]
+        title += (f"\nweight {r['weight_kg']:g} kg (download {r['download_fraction']:g}), altitude "
+                  f"{r['altitude_m']:g} m, climb rate {r['climb_rate_m_s']:g} m/s, {r['rpm']:.6g} rpm")
+    table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + [k for k in TRIM_TABLE_KEYS if k in keys]
+    return _one(run, title, table, lambda r: r["status"] == "trimmed", "no trim below stall, main or tail rotor",
+                json_out, csv_out)
+
+
+def _one(run, title, table_keys, shown, what, json_out, csv_out, hidden=("converged",)) -> int:
+    """A performance command's one rotor: its messages; one point as a quantity table (of
+    every column but hidden; only when shown(row)), several as a table of table_keys; the
+    summary lines and the exit code (outcome, what: why a point has no solution)."""
     from helicalc import render
 
     show_messages(run)
-    study, result = run.study, run.result
-    rows, keys = result.rows, result.keys
+    rows, keys = run.result.rows, run.result.keys
     if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged",)]
-        r = rows[0]
-        title = (f"trim: {header(study)}\nweight {r['weight_kg']:g} kg (download {r['download_fraction']:g}), "
-                 f"altitude {r['altitude_m']:g} m, climb rate {r['climb_rate_m_s']:g} m/s, {r['rpm']:.6g} rpm")
+        columns = [c for c in render.performance_columns(keys) if c.key not in hidden]
     else:
-        table = ["weight_kg"] + [k for k in swept if k != "weight_kg"] + [k for k in TRIM_TABLE_KEYS if k in keys]
-        columns = render.performance_columns(table)
-        title = f"trim: {header(study)}"
-    _write(rows, keys, columns, title, json_out, csv_out,
-           single_ok=rows[0]["status"] == "trimmed" if len(rows) == 1 else None)
-    return outcome(result, "no trim below stall, main or tail rotor")
+        columns = render.performance_columns(table_keys)
+    _write(rows, keys, columns, title, json_out, csv_out, single_ok=shown(rows[0]) if len(rows) == 1 else None)
+    return outcome(run.result, what)
 
 
 # ----------------------------------------------------------------------------- ceiling
@@ -188,22 +196,14 @@ def ceiling(options):
 
 def _one_ceiling(run, json_out, csv_out) -> int:
     """ceiling of one rotor: the quantity table of one weight, the table of several."""
-    from helicalc import render
-
-    show_messages(run)
-    study, result = run.study, run.result
-    rows, keys = result.rows, result.keys
+    study, keys = run.study, run.result.keys
     f, engine = study.flight, study.engine
     title = (f"hover ceiling, out of ground effect: {header(study)}\n"
              f"climb rate {f.climb_rate:g} m/s, {_rpm(f.omega):.6g} rpm, ISA{f.isa_offset:+g} K, "
              f"engine {engine.name} ({engine.sea_level_power / 1000:g} kW at sea level)")
-    if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged", "climb_rate_m_s")]
-    else:
-        columns = render.performance_columns(k for k in CEILING_TABLE_KEYS if k != "tail_rotor_power_w" or k in keys)
-    _write(rows, keys, columns, title, json_out, csv_out,
-           single_ok=rows[0]["ceiling_m"] is not None if len(rows) == 1 else None)
-    return outcome(result, "no ceiling in 0 to 20000 m")
+    table = [k for k in CEILING_TABLE_KEYS if k != "tail_rotor_power_w" or k in keys]
+    return _one(run, title, table, lambda r: r["ceiling_m"] is not None, "no ceiling in 0 to 20000 m", json_out,
+                csv_out, hidden=("converged", "climb_rate_m_s"))
 
 
 # ----------------------------------------------------------------------------- autorotation
@@ -236,20 +236,10 @@ def autorotation(options):
 
 def _one_autorotation(run, table, json_out, csv_out) -> int:
     """autorotation of one rotor: the quantity table of one point, the table of several."""
-    from helicalc import render
-
-    show_messages(run)
-    study, result = run.study, run.result
-    rows, keys = result.rows, result.keys
-    title = (f"vertical autorotation: {header(study)}\n{_rpm(study.flight.omega):.6g} rpm, "
-             f"ISA{study.flight.isa_offset:+g} K")
-    if len(rows) == 1:
-        columns = [c for c in render.performance_columns(keys) if c.key not in ("converged",)]
-    else:
-        columns = render.performance_columns(table)
-    _write(rows, keys, columns, title, json_out, csv_out,
-           single_ok=rows[0]["climb_rate_m_s"] is not None if len(rows) == 1 else None)
-    return outcome(result, "power positive down to V_z = -0.35 Omega R")
+    f = run.study.flight
+    title = f"vertical autorotation: {header(run.study)}\n{_rpm(f.omega):.6g} rpm, ISA{f.isa_offset:+g} K"
+    return _one(run, title, table, lambda r: r["climb_rate_m_s"] is not None,
+                "power positive down to V_z = -0.35 Omega R", json_out, csv_out)
 
 
 # ----------------------------------------------------------------------------- design checks
