@@ -29,19 +29,7 @@ for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import typer  # noqa: E402
 
-from helicalc.commands.batch import gate_keys, refuse_in_batch, run_rotor_command, show_messages  # noqa: E402
-from helicalc.commands.common import (  # noqa: E402
-    Progress,
-    check_grid_size,
-    flight_summary,
-    handles_input_errors,
-    header,
-    method_summary,
-    report_unconverged,
-    screenful,
-    warn_all,
-)
-from helicalc.commands.options import (  # noqa: E402
+from helicalc.commands.options import (  # noqa: E402  (first: the declarations every command module reads)
     ALTITUDE,
     BATCH,
     COLLECTIVE,
@@ -56,6 +44,18 @@ from helicalc.commands.options import (  # noqa: E402
     VERSION,
     VZ,
     command,
+)
+from helicalc.commands.batch import gate_keys, refuse_in_batch, run_rotor_command, show_messages  # noqa: E402
+from helicalc.commands.common import (  # noqa: E402
+    Progress,
+    check_grid_size,
+    flight_summary,
+    handles_input_errors,
+    header,
+    method_summary,
+    report_unconverged,
+    screenful,
+    warn_all,
 )
 
 app = typer.Typer(

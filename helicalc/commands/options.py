@@ -161,21 +161,36 @@ class CommandOptions:
         return self.values.get("rotor")
 
 
+class Command:
+    """A command function taking the options opts, called with one CommandOptions. typer reads
+    the parameters from __signature__, built when typer builds the command (only the command
+    named on the command line is: start-up time)."""
+
+    def __init__(self, fn, opts: tuple):
+        functools.update_wrapper(self, fn, assigned=("__module__", "__name__", "__qualname__", "__doc__"),
+                                 updated=())
+        self.function, self.opts = fn, opts
+
+    def __call__(self, **given):
+        return self.function(CommandOptions(self.opts, given))
+
+    @property
+    def __annotations__(self) -> dict:
+        return {o.param: o.annotation for o in self.opts}
+
+    @functools.cached_property
+    def __signature__(self) -> inspect.Signature:
+        return inspect.Signature([
+            inspect.Parameter(o.param, inspect.Parameter.KEYWORD_ONLY, default=o.parameter_info(),
+                              annotation=o.annotation) for o in self.opts])
+
+
 def command(*opts: Opt):
     """A command taking opts, in this order (its --help's): the function is called with one
-    CommandOptions. typer reads the parameters from the signature given here."""
+    CommandOptions (Command)."""
 
     def decorate(fn):
-        @functools.wraps(fn)
-        def run(**given):
-            return fn(CommandOptions(opts, given))
-
-        del run.__wrapped__
-        run.__signature__ = inspect.Signature([
-            inspect.Parameter(o.param, inspect.Parameter.KEYWORD_ONLY, default=o.parameter_info(),
-                              annotation=o.annotation) for o in opts])
-        run.__annotations__ = {o.param: o.annotation for o in opts}
-        return run
+        return Command(fn, opts)
 
     return decorate
 
