@@ -1,4 +1,4 @@
-"""The helicalc command line: parse, call the Python API (helicalc.api), emit (helicalc.render).
+"""The helicalc command line: parse, call the Python API (helicalc.api), emit (helicalc.output).
 
 Exit codes (helicalc/commands/common.py, the README): 0 success; 1 bad input
 (file or option, key and what is allowed on one line of stderr; output that
@@ -29,39 +29,30 @@ for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import typer  # noqa: E402
 
-from helicalc.commands.batch import (  # noqa: E402
-    BatchOptions,
-    FailFastOpt,
-    JobsOpt,
-    JunitOpt,
-    MarkdownOpt,
-    RequireOpt,
-    RotorsArg,
-    gate_keys,
-    refuse_in_batch,
-    run_batch_command,
-    single,
+from helicalc.commands.options import (  # noqa: E402  (first: the declarations every command module reads)
+    ALTITUDE,
+    BATCH,
+    COLLECTIVE,
+    FLIGHT,
+    ISA_OFFSET,
+    OUTPUT,
+    RANGE,
+    ROTORS,
+    RPM,
+    SOLVER,
+    SPANWISE,
+    VERSION,
+    VZ,
+    command,
 )
+from helicalc.commands.batch import gate_keys, refuse_in_batch, run_rotor_command, show_messages  # noqa: E402
 from helicalc.commands.common import (  # noqa: E402
-    AltitudeOpt,
-    CollectiveOpt,
-    CsvOpt,
-    FlightOpt,
-    IsaOffsetOpt,
-    JsonOpt,
     Progress,
-    RpmOpt,
-    StationsOpt,
-    SwirlOpt,
-    TipLossOpt,
     check_grid_size,
     flight_summary,
     handles_input_errors,
     header,
-    load,
     method_summary,
-    overrides,
-    parse_range,
     report_unconverged,
     screenful,
     warn_all,
@@ -86,24 +77,22 @@ def _version(value: bool):
 
 
 @app.callback()
-def _main(
-    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version and exit."),
-):
+@command(VERSION.variant(settings=dict(callback=_version, is_eager=True)))
+def _main(options):
     """Helicopter rotor performance calculator."""
 
 
 # ----------------------------------------------------------------------------- single point
 
-def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwise: bool):
-    from helicalc.api import solve
-    from helicalc.api.runs import point_notes
+def _one_point(run, title: str, json_out: bool, csv_out: str | None, spanwise: bool) -> int:
+    """hover and climb of one rotor: its quantity table (and spanwise distribution); the exit code."""
     from helicalc.output.columns import CONDITION_COLUMNS, SPANWISE, STATUS, TOTALS, model_columns
     from helicalc.output.emit import emit
     from helicalc.output.streams import message
     from helicalc.output.table import print_quantity_table, print_row_table
 
-    result = solve(study)
-    warn_all(point_notes(study, result))
+    show_messages(run)
+    study, result = run.study, run.result
     row = result.rows()[0]
     span = result.spanwise_rows(0) if spanwise else None
     data = dict(row, spanwise=span) if span is not None else row
@@ -124,7 +113,7 @@ def _single_point(study, title: str, json_out: bool, csv_out: str | None, spanwi
     code = report_unconverged([row])
     if code:
         message(f"failed stations (index from the root): {row['failed_stations']}")
-        raise typer.Exit(code)
+    return code
 
 
 SWEEP_TABLE_TOTALS = ("thrust_n", "power_w", "ct", "cp", "figure_of_merit")
@@ -149,166 +138,139 @@ def axial_table_columns(conditions) -> list:
             + [c for c in TOTALS if c.key in SWEEP_TABLE_TOTALS])
 
 
-def _point_command(name: str, title: str, rotors, flight, options: tuple, spanwise: bool, json_out: bool,
-                   csv_out: str | None, batch: BatchOptions) -> None:
-    """hover and climb: one rotor (its quantity table), or a batch. options: collective, vz,
-    rpm, altitude, isa_offset, stations, tip_loss, swirl as given (common.load's order)."""
-    if not batch.wanted(rotors):
-        _single_point(load(single(rotors), flight, *options), title, json_out, csv_out, spanwise)
-        return
+def _point_command(name: str, title: str, options, overrides: dict) -> None:
+    """hover and climb: one rotor (its quantity table), or a batch; overrides: helicalc.load's."""
     from functools import partial
 
-    from helicalc.api import runs
+    from helicalc.api.axial import point_run
 
-    refuse_in_batch("--spanwise", spanwise)
+    if options.batch.wanted(options.rotors):
+        refuse_in_batch(SPANWISE.flag, options.spanwise)
     conditions = ["collective_deg"] + (["climb_rate_m_s"] if name == "climb" else [])
-    run_batch_command(name, rotors, partial(runs.axial_point, flight=flight, overrides=overrides(*options)), batch,
-                      json_out, csv_out, axial_table_columns(conditions), gate_keys(axial_columns()))
+    run_rotor_command(name, options, partial(point_run, flight=options.flight, overrides=overrides),
+                      axial_table_columns(conditions), gate_keys(axial_columns()),
+                      partial(_one_point, title=title, json_out=options.json_out, csv_out=options.csv_out,
+                              spanwise=options.spanwise))
+
+
+POINT_OPTIONS = (FLIGHT, COLLECTIVE, RPM, ALTITUDE, ISA_OFFSET, *SOLVER, SPANWISE, *OUTPUT, *BATCH)
 
 
 @app.command()
 @handles_input_errors
-def hover(
-    rotors: list[Path] | None = RotorsArg,
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    spanwise: bool = typer.Option(False, "--spanwise", help="Add the spanwise distribution."),
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, *POINT_OPTIONS)
+def hover(options):
     """Hover performance (climb rate 0) of a rotor at its flight condition (several rotors: a batch)."""
-    _point_command("hover", "hover", rotors, flight, (collective, 0.0, rpm, altitude, isa_offset, stations, tip_loss,
-                                                      swirl), spanwise, json_out, csv_out,
-                   BatchOptions(jobs, fail_fast, require, junit, markdown))
+    _point_command("hover", "hover", options, options.overrides(climb_rate_m_s=0.0))
 
 
 @app.command()
 @handles_input_errors
-def climb(
-    rotors: list[Path] | None = RotorsArg,
-    vz: float | None = typer.Option(None, "--vz", help="Climb rate V_z [m/s], positive up (default: the file's)."),
-    flight: Path | None = FlightOpt,
-    collective: float | None = CollectiveOpt,
-    rpm: float | None = RpmOpt,
-    altitude: float | None = AltitudeOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    spanwise: bool = typer.Option(False, "--spanwise", help="Add the spanwise distribution."),
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, VZ, *POINT_OPTIONS)
+def climb(options):
     """Axial flight at a climb rate (negative: descent; several rotors: a batch)."""
-    _point_command("climb", "axial flight", rotors, flight, (collective, vz, rpm, altitude, isa_offset, stations,
-                                                             tip_loss, swirl), spanwise, json_out, csv_out,
-                   BatchOptions(jobs, fail_fast, require, junit, markdown))
+    _point_command("climb", "axial flight", options, options.overrides())
 
 
 # ----------------------------------------------------------------------------- sweeps
 
+SWEPT = (VZ.variant(help="Climb rates [m/s]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         COLLECTIVE.variant(help="Collectives [deg]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         RPM.variant(help="Rotor speeds [rpm]: a:b[:step] or a value.", annotation=str | None, role=RANGE),
+         ALTITUDE.variant(help="Altitudes [m]: a:b[:step] or a value.", annotation=str | None, role=RANGE))
+
+
 @app.command()
 @handles_input_errors
-def sweep(
-    rotors: list[Path] | None = RotorsArg,
-    vz: str | None = typer.Option(None, "--vz", help="Climb rates [m/s]: a:b[:step] or a value."),
-    collective: str | None = typer.Option(None, "--collective", help="Collectives [deg]: a:b[:step] or a value."),
-    rpm: str | None = typer.Option(None, "--rpm", help="Rotor speeds [rpm]: a:b[:step] or a value."),
-    altitude: str | None = typer.Option(None, "--altitude", help="Altitudes [m]: a:b[:step] or a value."),
-    flight: Path | None = FlightOpt,
-    isa_offset: float | None = IsaOffsetOpt,
-    stations: int | None = StationsOpt,
-    tip_loss: str | None = TipLossOpt,
-    swirl: bool | None = SwirlOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    jobs: int | None = JobsOpt,
-    fail_fast: bool = FailFastOpt,
-    require: list[str] | None = RequireOpt,
-    junit: str | None = JunitOpt,
-    markdown: str | None = MarkdownOpt,
-):
+@command(ROTORS, *SWEPT, FLIGHT, ISA_OFFSET, *SOLVER, *OUTPUT, *BATCH)
+def sweep(options):
     """Sweep climb rate, collective, rotor speed and altitude; several ranges give their grid.
 
     Solved and written block by block (memory does not grow with the number of points).
     With --csv FILE and more points than fit on a screen, stdout gets a summary instead
     of the table; a table of more than 1000 points is printed in pages of 1000, each with
     its header. Several rotors: a batch (each rotor's records held until all are solved)."""
-    from contextlib import ExitStack
     from functools import partial
 
-    from helicalc.api import runs, solve_blocks
-    from helicalc.output.emit import CsvWriter, JsonListWriter
-    from helicalc.output.files import open_output
-    from helicalc.output.streams import message_out
-    from helicalc.output.table import RowTableWriter
+    from helicalc.api.axial import sweep_run
 
-    axes = {}
-    for key, text, name in (("collective_deg", collective, "--collective"), ("climb_rate_m_s", vz, "--vz"),
-                            ("rpm", rpm, "--rpm"), ("altitude_m", altitude, "--altitude")):
-        if text is not None:
-            axes[key] = parse_range(text, name)
+    given = options.keyed("collective", "vz", "rpm", "altitude")
+    axes = {key: values for key, values in given.items() if values is not None}
     if not axes:
-        raise typer.BadParameter("give at least one of --vz, --collective, --rpm, --altitude", param_hint="sweep")
-    total = check_grid_size(axes)
-    batch = BatchOptions(jobs, fail_fast, require, junit, markdown)
-    if batch.wanted(rotors):
-        work = partial(runs.sweep, axes=axes, block_points=SWEEP_BLOCK_POINTS, flight=flight,
-                       overrides=overrides(isa_offset=isa_offset, stations=stations, tip_loss=tip_loss, swirl=swirl))
-        run_batch_command("sweep", rotors, work, batch, json_out, csv_out, axial_table_columns(axes),
-                          gate_keys(axial_columns()))
-        return
-    study = load(single(rotors), flight, isa_offset=isa_offset, stations=stations, tip_loss=tip_loss, swirl=swirl)
-    table = not json_out and csv_out != "-"
-    summary_only = table and csv_out is not None and total > screenful()
-    summary = runs.SweepSummary(axes)
-    table_out = None
-    with Progress(total) as progress, ExitStack() as outputs:
-        csv_sink = outputs.enter_context(open_output(csv_out)) if csv_out is not None else None
-        json_list = JsonListWriter(outputs.enter_context(open_output("-"))) if json_out else None
-        csv_writer = None
-        for block in solve_blocks(study, block_points=SWEEP_BLOCK_POINTS, **axes):
-            columns = block.columns()
-            if csv_sink is not None:
-                csv_writer = csv_writer or CsvWriter(csv_sink, list(block.keys))
-                csv_writer.write_columns(columns)
-            summary.add(block, columns)
-            if table and not summary_only:
-                table_out = table_out or RowTableWriter(_sweep_title(study, summary),
-                                                        axial_table_columns(axes), sys.stdout)
-            if json_list is not None or table_out is not None:
-                rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
-                if json_list is not None:
-                    json_list.write(rows)
-                if table_out is not None:
-                    table_out.write(rows)
-            progress(summary.points, total)
-        if json_list is not None:
-            json_list.close()
-    warn_all(summary.warnings(study))
-    if table_out is not None:
-        table_out.close()
-    elif summary_only:
-        message_out(f"{_sweep_title(study, summary)}\n{summary.text(csv_out)}")
-    code = report_unconverged(bad=summary.points - summary.converged, total=summary.points)
-    if code:
-        raise typer.Exit(code)
+        names = ", ".join(options.name(p) for p in ("vz", "collective", "rpm", "altitude"))
+        raise typer.BadParameter(f"give at least one of {names}", param_hint="sweep")
+    stream = SweepStream(axial_table_columns(axes), check_grid_size(axes), options.json_out, options.csv_out)
+    run_rotor_command("sweep", options, partial(sweep_run, axes=axes, block_points=SWEEP_BLOCK_POINTS,
+                                                flight=options.flight, overrides=options.overrides()),
+                      axial_table_columns(axes), gate_keys(axial_columns()), stream.finish, around=stream,
+                      stream=stream)
+
+
+class SweepStream:
+    """The one-rotor sweep's output, written block by block as the blocks are solved (memory
+    stays flat): CSV, a JSON list or the table in pages; with --csv FILE and more points
+    than fit on a screen, a summary on stdout instead of the table; a progress bar at a
+    terminal. A context manager around the solve (helicalc.api.axial.sweep_run's stream)."""
+
+    def __init__(self, columns, total: int, json_out: bool, csv_out: str | None):
+        self.columns, self.total, self.json_out, self.csv_out = columns, total, json_out, csv_out
+        self.table = not json_out and csv_out != "-"
+        self.summary_only = self.table and csv_out is not None and total > screenful()
+        self.table_out = self.csv_writer = self.csv_sink = self.json_list = None
+
+    def __enter__(self):
+        from contextlib import ExitStack
+
+        self.outputs = ExitStack().__enter__()
+        self.progress = self.outputs.enter_context(Progress(self.total))
+        return self
+
+    def start(self, study) -> None:
+        """The study loaded: its warnings, the outputs opened."""
+        from helicalc.output.emit import JsonListWriter
+        from helicalc.output.files import open_output
+
+        warn_all(study.warnings)
+        if self.csv_out is not None:
+            self.csv_sink = self.outputs.enter_context(open_output(self.csv_out))
+        if self.json_out:
+            self.json_list = JsonListWriter(self.outputs.enter_context(open_output("-")))
+
+    def block(self, study, summary, block, columns) -> None:
+        """A block solved: written out."""
+        from helicalc.output.emit import CsvWriter
+        from helicalc.output.table import RowTableWriter
+
+        if self.csv_sink is not None:
+            self.csv_writer = self.csv_writer or CsvWriter(self.csv_sink, list(block.keys))
+            self.csv_writer.write_columns(columns)
+        if self.table and not self.summary_only:
+            self.table_out = self.table_out or RowTableWriter(_sweep_title(study, summary), self.columns,
+                                                                     sys.stdout)
+        if self.json_list is not None or self.table_out is not None:
+            rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
+            if self.json_list is not None:
+                self.json_list.write(rows)
+            if self.table_out is not None:
+                self.table_out.write(rows)
+        self.progress(summary.points, self.total)
+
+    def __exit__(self, *exc):
+        if exc[0] is None and self.json_list is not None:
+            self.json_list.close()
+        return self.outputs.__exit__(*exc)
+
+    def finish(self, run) -> int:
+        """After the solve: the flow warnings, the end of the table (or the summary); the exit code."""
+        from helicalc.output.streams import message_out
+
+        study, summary = run.study, run.result
+        warn_all(summary.warnings(study))
+        if self.table_out is not None:
+            self.table_out.close()
+        elif self.summary_only:
+            message_out(f"{_sweep_title(study, summary)}\n{summary.text(self.csv_out)}")
+        return report_unconverged(bad=summary.points - summary.converged, total=summary.points)
 
 
 SWEEP_BLOCK_POINTS = 1024  # points solved and written at a time by `sweep`
@@ -326,13 +288,14 @@ CONFIG_COLUMNS_KEYS = ("name", "rotor", "blades", "radius_m", "airfoil", "file")
 
 @app.command("configs")
 @handles_input_errors
-def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def configs(options):
     """List the bundled rotor files: each name works wherever a rotor file is accepted."""
-    from helicalc.api import bundled_configs
-    from helicalc.config import load_rotor_file
-    from helicalc.output.columns import Column
+    from helicalc.output.columns import CONFIG_LIST
     from helicalc.output.emit import emit
     from helicalc.output.table import print_row_table
+    from helicalc.api import bundled_configs
+    from helicalc.config import load_rotor_file
 
     rows = []
     for name, path in bundled_configs().items():
@@ -340,32 +303,27 @@ def configs(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
         airfoil = section.airfoil if isinstance(section.airfoil, str) else section.airfoil.model
         rows.append({"name": name, "rotor": section.name, "blades": section.blades,
                      "radius_m": section.radius_m, "airfoil": airfoil, "file": str(path)})
-    if emit(rows, rows, list(CONFIG_COLUMNS_KEYS), json_out, csv_out):
-        columns = [Column("name", "name", "", ""), Column("rotor", "rotor", "", ""),
-                   Column("blades", "blades", "", ""), Column("radius_m", "radius", "m", ".4g"),
-                   Column("airfoil", "airfoil", "", "")]
-        print_row_table("bundled rotor files (helicalc hover NAME)", rows, columns, sys.stdout)
+    if emit(rows, rows, list(CONFIG_COLUMNS_KEYS), options.json_out, options.csv_out):
+        print_row_table("bundled rotor files (helicalc hover NAME)", rows, CONFIG_LIST, sys.stdout)
 
 
 @app.command("models")
 @handles_input_errors
-def models_command(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def models_command(options):
     """List the model choices (helicalc.models): each kind, its names, its default."""
     from helicalc import models
-    from helicalc.output.columns import Column
+    from helicalc.output.columns import MODEL_LIST
     from helicalc.output.emit import emit
     from helicalc.output.table import print_row_table
 
     rows = models.describe()
-    keys = ["kind", "name", "default", "summary"]
-    if emit(rows, rows, keys, json_out, csv_out):
+    keys = [c.key for c in MODEL_LIST]
+    if emit(rows, rows, keys, options.json_out, options.csv_out):
         shown = [dict(r, default="default" if r["default"] else "") for r in rows]
-        columns = [Column("kind", "kind", "", ""), Column("name", "name", "", ""),
-                   Column("default", "", "", ""), Column("summary", "model", "", "")]
         print_row_table("model choices: file keys solver.tip_loss, solver.root_loss, solver.inflow, "
-                        "solver.forward_inflow, solver.flapping and rotor.compressibility (default: the "
-                        "polar file's own rule)", shown, columns,
-                        sys.stdout)
+                        "solver.forward_inflow, solver.flapping, solver.method and rotor.compressibility "
+                        "(default: the polar file's own rule)", shown, MODEL_LIST, sys.stdout)
 
 
 def _register_groups() -> None:
@@ -437,9 +395,9 @@ def _usage_line(exc) -> str:
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """A Python warning (numpy's arithmetic warnings, ...) as one line on stderr, without the
     source line and the installation's paths."""
-    from helicalc.output import streams
+    from helicalc.output.streams import message
 
-    streams.message(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
+    message(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
 
 
 def main() -> None:
@@ -451,13 +409,13 @@ def main() -> None:
       stderr, exit 1, never a traceback and never a silent exit 0;
     - a broken pipe (``helicalc sweep ... | head -1``) ends quietly with EXIT_BROKEN_PIPE in
       every output mode, and Ctrl-C quietly with EXIT_INTERRUPTED; a file being written is
-      removed (render.open_output);
-    - a closed or failing stderr is not an error (render.standard_streams, render.message)."""
+      removed (open_output);
+    - a closed or failing stderr is not an error (standard_streams, message)."""
     import warnings
 
-    from helicalc.commands.common import EXIT_BAD_INPUT, EXIT_BROKEN_PIPE, EXIT_INTERRUPTED
-    from helicalc.output.files import OutputError, PipeClosed
+    from helicalc.output.files import OutputError, PipeClosed, open_output
     from helicalc.output.streams import message, standard_streams
+    from helicalc.commands.common import EXIT_BAD_INPUT, EXIT_BROKEN_PIPE, EXIT_INTERRUPTED
 
     exceptions = _click_exceptions()
     code = 0
@@ -482,7 +440,7 @@ def main() -> None:
             code = EXIT_INTERRUPTED
         except OSError as exc:  # outside a command (--version, --help to a closed stdout) or unforeseen
             message(f"error: {exc}" if isinstance(exc, OutputError)
-                    else f"error: cannot write output: {exc.strerror or exc}")
+                           else f"error: cannot write output: {exc.strerror or exc}")
             code = EXIT_BAD_INPUT
     sys.exit(code if isinstance(code, int) else 0)
 

@@ -26,10 +26,10 @@ def _pyplot():
 
 def flow_states_figure(rows, measured, path, title="flow states of axial flight"):
     """Draw V_i / v_h against V_z / v_h (the notes' Fig. 9) to path (PNG, or any format
-    matplotlib infers from the suffix): helicalc's curve from rows (render.STATES keys),
+    matplotlib infers from the suffix): helicalc's curve from rows (helicalc.output.columns.STATES keys),
     momentum theory's branches, the flow-state regions shaded (helicalc.theory.descent
     thresholds), V_z + V_i = 0 (ideal autorotation), and the Castles & Gray run-4
-    measurements from measured (commands.theory.castles_gray_rows) with descent as negative
+    measurements from measured (helicalc.api.theory.castles_gray_rows) with descent as negative
     V_z / v_h. Raises ImportError without matplotlib, OSError if path cannot be written."""
     import numpy as np
 

@@ -21,7 +21,7 @@ FORWARD_SOLVES = ("helicalc.theory.forward.solve", "helicalc.theory.forward",
 """The forward-flight solves and trims (helicalc.theory.forward.solve; the package re-exports
 them). Its helpers (in_blocks, ForwardConditions, ...) are not solves."""
 
-BEMT_SOLVE_CALLERS_TO_REWIRE = {"helicalc.commands.theory"}
+BEMT_SOLVE_CALLERS_TO_REWIRE: set[str] = set()
 """Modules outside helicalc/theory/ that still take the BEMT solve directly besides the seam's
 method (helicalc.methods.bemt), each to be moved onto helicalc.methods.solve. Empty it as they
 are; the test fails while a module listed here no longer needs to be."""

@@ -1,31 +1,22 @@
-"""Several rotors in one call: the command-line side of a batch (helicalc.batch).
+"""A rotor command's one path: one rotor, or several rotors in one call (helicalc.batch).
 
-A rotor command joins batching in three steps (hover, climb, sweep, trim, ceiling,
-autorotation and check do; `check` has `--fail-on warning`, BatchOptions(...,
-fail_on_warning=True), where the others have --require):
-
-1. its rotor argument is ``rotors: list[Path] | None = RotorsArg`` and it takes the batch
-   options ``jobs: int | None = JobsOpt, fail_fast: bool = FailFastOpt,
-   require: list[str] | None = RequireOpt, junit: str | None = JunitOpt,
-   markdown: str | None = MarkdownOpt``;
-2. ``batch = BatchOptions(jobs, fail_fast, require, junit, markdown)``; when
-   ``batch.wanted(rotors)``, it calls ``run_batch_command(name, rotors, work, batch, json_out,
-   csv_out, table_columns, gate_keys)`` with its work function (helicalc.api.runs, under
-   functools.partial) and returns;
-3. otherwise its one-rotor path runs with ``single(rotors)``, as before.
-
-The batch form (used with several rotors, or with any batch option) writes every rotor's
-records with ``source`` first: one JSON list, one CSV header, one table grouped by rotor.
-A rotor with bad input gets its one line on stderr and no records; the batch goes on (or
-stops, with --fail-fast) and ends with the worst exit code (common.worst_exit).
+Each rotor command (hover, climb, sweep, trim, ceiling, autorotation, check, forward,
+power-curve) has a run function in helicalc.api (source -> helicalc.batch.RotorRun:
+api/run.py lists them) and calls ``run_rotor_command(name, options, work, columns,
+gate_keys, one)`` with it under functools.partial. With several rotors, or any batch
+option (``--jobs``, ``--fail-fast``, ``--require``, ``--junit``, ``--markdown``; check's
+``--fail-on warning``), that is the batch form: every rotor's records with ``source``
+first, one JSON list, one CSV header, one table grouped by rotor; a rotor with bad input
+gets its one line on stderr and no records; the batch goes on (or stops, with
+--fail-fast) and ends with the worst exit code (common.worst_exit). Otherwise the one
+rotor's run is solved here and ``one(run)`` writes it (its own tables and messages) and
+gives the exit code.
 """
 
 from __future__ import annotations
 
 import sys
 from contextlib import closing
-from dataclasses import dataclass
-from pathlib import Path
 
 import typer
 
@@ -34,53 +25,12 @@ from helicalc.commands.common import (
     EXIT_GATE_FAILED,
     EXIT_NO_SOLUTION,
     EXIT_NOT_CONVERGED,
-    bad_value,
-    check_option,
     error,
     input_error_text,
     summarised_instead_of_table,
     worst_exit,
 )
-
-RotorsArg = typer.Argument(
-    None, help="Rotor TOML files, or names of bundled rotors (helicalc configs); several give a batch "
-               "(shell globs work); default: the bundled generic light-helicopter rotor.",
-    show_default=False, readable=False, metavar="ROTOR")
-JobsOpt = typer.Option(None, "--jobs", help="Worker processes of a batch (default: the machine's cores; "
-                                            "1: in this process).", show_default=False)
-FailFastOpt = typer.Option(False, "--fail-fast", help="Stop a batch at the first rotor that fails.")
-RequireOpt = typer.Option(None, "--require", metavar="'KEY OP NUMBER'",
-                          help="A requirement on every record, e.g. 'figure_of_merit >= 0.70' (repeatable; "
-                               "OP: < <= > >= == !=); exit 6 when a record fails it.")
-JunitOpt = typer.Option(None, "--junit", metavar="FILE", help="Write a JUnit XML report (a test case per "
-                                                              "rotor and gate) to FILE.")
-MarkdownOpt = typer.Option(None, "--markdown", metavar="FILE", help="Write a Markdown summary table to FILE.")
-
-
-@dataclass(frozen=True)
-class BatchOptions:
-    """The batch options of a rotor command as given (None, False or empty: not given)."""
-
-    jobs: int | None = None
-    fail_fast: bool = False
-    require: tuple | list | None = ()
-    junit: str | None = None
-    markdown: str | None = None
-    fail_on_warning: bool = False
-
-    def __post_init__(self):
-        object.__setattr__(self, "require", tuple(self.require or ()))
-
-    def wanted(self, rotors) -> bool:
-        """The batch form: several rotors, or any batch option (then one rotor too, so that a
-        script reads the same columns whatever its glob matched)."""
-        return (len(rotors or ()) > 1 or self.jobs is not None or self.fail_fast or bool(self.require)
-                or self.junit is not None or self.markdown is not None or self.fail_on_warning)
-
-
-def single(rotors) -> Path | None:
-    """The one rotor of a command that is not a batch (None: the bundled default)."""
-    return rotors[0] if rotors else None
+from helicalc.commands.options import JOBS, JUNIT, MARKDOWN, REQUIRE, BatchOptions, bad_value, check_option
 
 
 def refuse_in_batch(option: str, given: bool) -> None:
@@ -108,9 +58,9 @@ def parse_gates(texts, allowed: list[str]):
         try:
             parsed.append(parse_gate(text, allowed))
         except GateSyntaxError as exc:
-            raise typer.BadParameter(str(exc), param_hint="--require") from None
+            raise typer.BadParameter(str(exc), param_hint=REQUIRE.flag) from None
         except GateValueError as exc:
-            raise bad_value("--require", str(exc)) from None
+            raise bad_value(REQUIRE.flag, str(exc)) from None
     return parsed
 
 
@@ -155,6 +105,35 @@ def verdict_exit(verdict) -> int:
 SOURCE_KEY = "source"
 
 
+def run_rotor_command(command: str, options, work, table_columns, allowed_keys, one, around=None,
+                      **single) -> None:
+    """A rotor command, one rotor or a batch (the module's docstring). options: the
+    command's CommandOptions; work: source -> RotorRun; table_columns, allowed_keys: the
+    batch table's columns after ``source`` and the keys --require may name (gate_keys).
+    One rotor: work(rotor, **single) inside the context manager around (a progress bar, an
+    output being streamed), then one(run) writes it and returns the exit code."""
+    from contextlib import nullcontext
+
+    batch = options.batch
+    if batch.wanted(options.rotors):
+        run_batch_command(command, options.rotors, work, batch, options.json_out, options.csv_out, table_columns,
+                          allowed_keys)
+        return
+    with around if around is not None else nullcontext():
+        run = work(options.rotor, **single)
+    code = one(run)
+    if code:
+        raise typer.Exit(code)
+
+
+def show_messages(run) -> None:
+    """A run's messages on stderr, as they are (one rotor: no source to name)."""
+    from helicalc.output.streams import message
+
+    for line in run.messages:
+        message(line)
+
+
 def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out: bool, csv_out: str | None,
                       table_columns, allowed_keys) -> None:
     """Run a rotor command's work function (source -> helicalc.batch.RotorRun) on every rotor
@@ -171,8 +150,8 @@ def run_batch_command(command: str, rotors, work, batch: BatchOptions, json_out:
     from helicalc.output.table import print_row_table
 
     gates = parse_gates(batch.require, allowed_keys)
-    check_option(batch.jobs, "--jobs", ge=1)
-    junit, markdown = _report_target(batch.junit, "--junit"), _report_target(batch.markdown, "--markdown")
+    check_option(batch.jobs, JOBS.flag, ge=1)
+    junit, markdown = _report_target(batch.junit, JUNIT.flag), _report_target(batch.markdown, MARKDOWN.flag)
     sources = [str(r) for r in rotors] if rotors else [None]
     runs, verdicts = [], []
     try:

@@ -23,32 +23,21 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.common import (
-    CsvOpt,
-    JsonOpt,
-    check_option,
-    error,
-    handles_input_errors,
-    parse_range,
-)
+from helicalc.commands.common import error, handles_input_errors, warn_all
+from helicalc.commands.options import ALPHA, MACH, OUTPUT, REYNOLDS, Opt, check_option, command
 
 polar_app = typer.Typer(help="Section polars: list the bundled ones, show one, convert between formats.",
                         no_args_is_help=True)
 
-PolarArg = typer.Argument(..., help="A bundled polar's name (see 'helicalc polar list') or a polar file "
-                          "(C81, XFOIL, CSV or TOML).", metavar="NAME|PATH", show_default=False)
-ReynoldsOpt = typer.Option(None, "--reynolds", help="Reynolds number, for a polar with several "
-                           "(default: the file's default one).")
-ConvertInArg = typer.Argument(..., help="Polar to convert: a bundled name or a file (C81, XFOIL, CSV, TOML).",
-                              metavar="IN", show_default=False)
-ConvertOutArg = typer.Argument(..., help="File to write: .c81 (C81 table) or .csv (native CSV).",
-                               metavar="OUT", show_default=False)
-ConvertReynoldsOpt = typer.Option(None, "--reynolds", help="For a polar with several Reynolds numbers: "
-                                  "which one to write (C81 has no Reynolds dimension: default the file's "
-                                  "default one; CSV: default all of them).")
-MachOpt = typer.Option(None, "--mach", help="Mach number [-] (default: the table's own, or its lowest "
-                       "for a multi-Mach table).")
-AlphaOpt = typer.Option("-20:20:1", "--alpha", help="Incidences [deg]: a:b[:step] or a value.")
+POLAR = Opt("polar", None, "A bundled polar's name (see 'helicalc polar list') or a polar file (C81, XFOIL, CSV or "
+            "TOML).", str, ..., settings=dict(metavar="NAME|PATH", show_default=False))
+CONVERT_IN = Opt("source", None, "Polar to convert: a bundled name or a file (C81, XFOIL, CSV, TOML).", str, ...,
+                 settings=dict(metavar="IN", show_default=False))
+CONVERT_OUT = Opt("target", None, "File to write: .c81 (C81 table) or .csv (native CSV).", Path, ...,
+                  settings=dict(metavar="OUT", show_default=False))
+CONVERT_REYNOLDS = REYNOLDS.variant(help="For a polar with several Reynolds numbers: which one to write (C81 has no "
+                                         "Reynolds dimension: default the file's default one; CSV: default all of "
+                                         "them).")
 
 SOURCE_WIDTH = 70  # characters of the source shown in the list table (all of it in JSON/CSV)
 CONVERT_FORMATS = {".c81": "c81", ".csv": "csv"}
@@ -62,34 +51,26 @@ def _mach_text(lo: float, hi: float) -> str:
     return f"{lo:g}" if lo == hi else f"{lo:g} to {hi:g}"
 
 
-def _load_set(reference: str):
-    from helicalc.airfoil.library import load_polar_set
-
-    return load_polar_set(reference, Path.cwd())
-
-
 def _table_at(polar_set, reynolds: float | None):
     """The TablePolar at reynolds, warnings printed for Re outside or ignored."""
-    from helicalc.airfoil.reynolds import polar_for_reynolds, reynolds_warning
-    from helicalc.output.streams import message
+    from helicalc.api.polar import table_at
 
-    if reynolds is not None:
-        warning = reynolds_warning(polar_set, reynolds)
-        if warning:
-            message(f"warning: {warning}")
-    return polar_for_reynolds(polar_set, reynolds)
+    table, warnings = table_at(polar_set, reynolds)
+    warn_all(warnings)
+    return table
 
 
 @polar_app.command("list")
 @handles_input_errors
-def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
+@command(*OUTPUT)
+def list_polars(options):
     """List the bundled polars: name, section, Reynolds numbers, Mach range, source."""
-    from helicalc.airfoil.library import bundled_polars
-    from helicalc.output.columns import POLAR_LIST
     from helicalc.output.emit import to_csv, to_json
     from helicalc.output.files import write_output
     from helicalc.output.table import print_row_table
+    from helicalc.airfoil.library import bundled_polars
 
+    json_out, csv_out = options.json_out, options.csv_out
     entries = bundled_polars()
     rows = []
     for entry in entries:
@@ -104,46 +85,30 @@ def list_polars(json_out: bool = JsonOpt, csv_out: str | None = CsvOpt):
                 "compressibility", "file", "source"]
         write_output(to_csv(entries, keys), csv_out)
     if not json_out and csv_out != "-":
+        from helicalc.output.columns import POLAR_LIST
+
         print_row_table("bundled polars (use the name as airfoil = \"...\" in a rotor file)",
                         rows, POLAR_LIST, sys.stdout)
 
 
 @polar_app.command("show")
 @handles_input_errors
-def show(
-    polar: str = PolarArg,
-    mach: float | None = MachOpt,
-    alpha: str = AlphaOpt,
-    reynolds: float | None = ReynoldsOpt,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-):
+@command(POLAR, MACH, ALPHA, REYNOLDS, *OUTPUT)
+def show(options):
     """C_L, C_D and C_L/C_D against incidence at one Mach number."""
-    import numpy as np
-
-    from helicalc.airfoil.polar import mach_warning
-    from helicalc.output.columns import POLAR_TABLE
     from helicalc.output.emit import to_csv, to_json
     from helicalc.output.files import write_output
-    from helicalc.output.streams import message
     from helicalc.output.table import print_row_table
+    from helicalc.api.polar import polar_curve
+    from helicalc.output.columns import POLAR_TABLE
 
-    alphas = check_option(parse_range(alpha, "--alpha"), "--alpha", ge=-180, le=180)
-    check_option(mach, "--mach", ge=0, lt=1)
-    check_option(reynolds, "--reynolds", gt=0)
-    polar_set = _load_set(polar)
-    table = _table_at(polar_set, reynolds)
-    if mach is None:
-        mach = table.reference_mach if table.mach.size == 1 else float(table.mach[0])
-    warning = mach_warning(table, mach)
-    if warning:
-        message(f"warning: {warning}")
-    a = np.radians(np.asarray(alphas, dtype=float))
-    cl, cd = table.coefficients(a, np.full(a.shape, mach))
-    rows = []
-    for alpha_deg, cl_i, cd_i in zip(alphas, cl, cd):
-        ratio = float(cl_i) / float(cd_i) if cd_i != 0 else None
-        rows.append({"alpha_deg": alpha_deg, "cl": float(cl_i), "cd": float(cd_i), "cl_over_cd": ratio})
+    json_out, csv_out = options.json_out, options.csv_out
+    alphas = check_option(options.parsed("alpha"), options.name("alpha"), ge=-180, le=180)
+    options.check("mach", ge=0, lt=1)
+    options.check("reynolds", gt=0)
+    curve = polar_curve(options.polar, alphas, options.mach, options.reynolds, Path.cwd())
+    warn_all(curve.warnings)
+    polar_set, table, mach, rows = curve.polar_set, curve.table, curve.mach, curve.rows
     keys = [c.key for c in POLAR_TABLE]
     if json_out:
         data = {
@@ -171,24 +136,21 @@ def show(
 
 @polar_app.command("convert")
 @handles_input_errors
-def convert(
-    source: str = ConvertInArg,
-    target: Path = ConvertOutArg,
-    reynolds: float | None = ConvertReynoldsOpt,
-):
+@command(CONVERT_IN, CONVERT_OUT, CONVERT_REYNOLDS)
+def convert(options):
     """Convert a polar to C81 or native CSV, chosen by OUT's suffix."""
-    import numpy as np
-
-    from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, c81_to_polar, format_c81
-    from helicalc.airfoil.readers import format_csv_polar
     from helicalc.output.files import write_output
     from helicalc.output.streams import message
+    from helicalc.airfoil.c81 import MAX_COUNT, c81_table_from, format_c81
+    from helicalc.airfoil.readers import format_csv_polar
+    from helicalc.api.polar import c81_change, load_polar
 
+    source, target, reynolds = options.source, options.target, options.reynolds
     kind = CONVERT_FORMATS.get(target.suffix.lower())
     if kind is None:
         raise typer.BadParameter(f"OUT must end in .c81 or .csv, got {target.name!r}", param_hint="OUT")
-    check_option(reynolds, "--reynolds", gt=0)
-    polar_set = _load_set(source)
+    options.check("reynolds", gt=0)
+    polar_set = load_polar(source, Path.cwd())
     if kind == "csv":
         if reynolds is not None:
             polar_set = type(polar_set).of(_table_at(polar_set, reynolds))
@@ -199,7 +161,7 @@ def convert(
     table = _table_at(polar_set, reynolds)
     if len(polar_set.polars) > 1 and reynolds is None:
         message(f"note: C81 has no Reynolds dimension: writing the table at Re = {table.reynolds:.4g} "
-                f"(of {_re_text(polar_set.reynolds_numbers)}; choose with --reynolds)")
+                       f"(of {_re_text(polar_set.reynolds_numbers)}; choose with --reynolds)")
     try:
         c81 = c81_table_from(table, resample=True)
         text = format_c81(c81)
@@ -210,13 +172,7 @@ def convert(
     counts = c81.counts()
     message(f"wrote {target} (C81: {counts[0]} Mach number(s), {counts[1]} incidences)")
     if table.alpha.size > counts[1] or table.alpha.size > counts[3]:
-        back = c81_to_polar(c81)
-        worst = [0.0, 0.0]
-        for m in table.mach:
-            m_arr = np.full(table.alpha.shape, m)
-            for k, (orig, new) in enumerate(zip(table.coefficients(table.alpha, m_arr),
-                                                back.coefficients(table.alpha, m_arr))):
-                worst[k] = max(worst[k], float(np.max(np.abs(orig - new))))
+        worst = c81_change(table, c81)
         message(f"note: C81 allows {MAX_COUNT} incidences; the table's {table.alpha.size} were "
-                f"subsampled (largest change at the table's incidences: C_L {worst[0]:.2g}, "
-                f"C_D {worst[1]:.2g})")
+                       f"subsampled (largest change at the table's incidences: C_L {worst[0]:.2g}, "
+                       f"C_D {worst[1]:.2g})")

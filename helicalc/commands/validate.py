@@ -18,79 +18,92 @@ from pathlib import Path
 
 import typer
 
-from helicalc.commands.common import (
-    EXIT_NO_EXTRA,
-    EXIT_NO_SOLUTION,
-    PLOT_INSTALL_HINT,
-    CsvOpt,
-    JsonOpt,
-    handles_input_errors,
-)
+from helicalc.commands.common import EXIT_NO_EXTRA, EXIT_NO_SOLUTION, PLOT_INSTALL_HINT, handles_input_errors
+from helicalc.commands.options import FAST, LIST, MARKDOWN, OUTPUT, PLOT, Opt, command
 
 EXIT_OUTSIDE_TOLERANCE = EXIT_NO_SOLUTION
 
 validate_app = typer.Typer()
 
-CasesArg = typer.Argument(None, help="Case names (default: all; see --list).", show_default=False)
-PlotOpt = typer.Option(None, "--plot", metavar="DIR",
-                       help="Write one PNG per case into DIR (needs the plot extra).")
-MarkdownOpt = typer.Option(
-    None, "--markdown", metavar="FILE",
-    help="Write the tables as Markdown: into FILE between its generated-tables markers, "
-         "a new FILE, or '-' for stdout.")
-FastOpt = typer.Option(False, "--fast", help="Only the cases marked fast.")
-ListOpt = typer.Option(False, "--list", help="List the bundled cases and exit.")
+CASES = Opt("cases", None, "Case names (default: all; see --list).", list[str] | None,
+            settings=dict(show_default=False))
 
 
 @validate_app.command("validate")
 @handles_input_errors
-def validate(
-    cases: list[str] | None = CasesArg,
-    json_out: bool = JsonOpt,
-    csv_out: str | None = CsvOpt,
-    plot: Path | None = PlotOpt,
-    markdown: str | None = MarkdownOpt,
-    fast: bool = FastOpt,
-    list_cases: bool = ListOpt,
-):
+@command(CASES, *OUTPUT, PLOT.variant(help="Write one PNG per case into DIR (needs the plot extra).",
+                                      settings=dict(metavar="DIR")),
+         MARKDOWN.variant(help="Write the tables as Markdown: into FILE between its generated-tables markers, a "
+                               "new FILE, or '-' for stdout."), FAST, LIST)
+def validate(options):
     """Compare helicalc with published rotor measurements (bundled cases)."""
-    from helicalc.config import ConfigError
-    from helicalc.output.columns import VALIDATION
-    from helicalc.output.emit import to_csv, to_json
-    from helicalc.output.files import OutputError, write_output
-    from helicalc.output.streams import message
-    from helicalc.output.table import print_row_table
-    from helicalc.validation import case_names, load_case_spec, report, run_case
+    from helicalc.validation import case_names, load_case_spec, run_case
 
     names = case_names()
-    if list_cases:
+    if options.list_cases:
         for name in names:
-            spec = load_case_spec(name)
-            typer.echo(f"{name}\t{spec.title}")
+            typer.echo(f"{name}\t{load_case_spec(name).title}")
         return
+    selected = _selected(options.cases, names)
+    _check_plot_extra(options.plot)
+    if options.fast:
+        selected = [n for n in selected if load_case_spec(n).fast]
+    results = [run_case(name) for name in selected]
+    _emit(results, _plots(results, options.plot), options.json_out, options.csv_out, options.markdown)
+    failed = [r.spec.name for r in results if not r.passed]
+    if failed:
+        from helicalc.output.streams import message
+
+        message(f"outside tolerance: {', '.join(failed)}")
+        raise typer.Exit(EXIT_OUTSIDE_TOLERANCE)
+
+
+def _selected(cases, names) -> list[str]:
+    """The cases asked for (default: all); an unknown name is bad input."""
+    from helicalc.config import ConfigError
+
     selected = list(cases) if cases else names
     for name in selected:
         if name not in names:
             raise ConfigError(None, "validate", f"no validation case {name!r} (cases: {', '.join(names)})")
-    if plot is not None:
-        from helicalc.validation.plot import have_matplotlib
+    return selected
 
-        if not have_matplotlib():
-            message(f"error: {PLOT_INSTALL_HINT}")
-            raise typer.Exit(EXIT_NO_EXTRA)
-    if fast:
-        selected = [n for n in selected if load_case_spec(n).fast]
-    results = [run_case(name) for name in selected]
 
-    images = {}
-    if plot is not None:
-        from helicalc.validation.plot import plot_cases
+def _check_plot_extra(plot) -> None:
+    """--plot without the plot extra: one line on stderr, EXIT_NO_EXTRA."""
+    if plot is None:
+        return
+    from helicalc.validation.plot import have_matplotlib
 
-        try:
-            paths = plot_cases(results, plot)
-        except OSError as exc:
-            raise OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
-        images = {name: path for name, path in paths.items()}
+    if not have_matplotlib():
+        from helicalc.output.streams import message
+
+        message(f"error: {PLOT_INSTALL_HINT}")
+        raise typer.Exit(EXIT_NO_EXTRA)
+
+
+def _plots(results, plot) -> dict:
+    """The plot of each case written into the directory plot (None: none): {name: path}."""
+    if plot is None:
+        return {}
+    from helicalc.output.files import OutputError
+    from helicalc.validation.plot import plot_cases
+
+    try:
+        paths = plot_cases(results, plot)
+    except OSError as exc:
+        raise OutputError(f"{plot}: cannot write plots: {exc.strerror or exc}") from None
+    return {name: path for name, path in paths.items()}
+
+
+def _emit(results, images: dict, json_out: bool, csv_out: str | None, markdown: str | None) -> None:
+    """JSON, CSV, Markdown as asked; the tables of the cases unless stdout carries data."""
+    from helicalc.output.columns import VALIDATION
+    from helicalc.output.emit import to_csv, to_json
+    from helicalc.output.files import write_output
+    from helicalc.output.table import print_row_table
+    from helicalc.validation import report
+
     rows = [row for r in results for row in report.point_rows(r)]
     if json_out:
         write_output(to_json([report.case_json(r) for r in results]), "-")
@@ -107,15 +120,11 @@ def validate(
                 f"{a} points assessed, {verdict}; {s} not assessed (tolerance not claimed)",
                 report.point_rows(r), VALIDATION, sys.stdout,
             )
-    failed = [r.spec.name for r in results if not r.passed]
-    if failed:
-        message(f"outside tolerance: {', '.join(failed)}")
-        raise typer.Exit(EXIT_OUTSIDE_TOLERANCE)
 
 
 def _write_markdown(results, images: dict, target: str) -> None:
-    from helicalc.config import ConfigError
     from helicalc.output.files import write_output
+    from helicalc.config import ConfigError
     from helicalc.validation import report
 
     if target == "-":

@@ -229,3 +229,61 @@ POLAR_LIST = (
     Column("source_short", "source", "", ""),
 )
 """The bundled polars (helicalc polar list)."""
+
+
+# ----------------------------------------------------------------------------- listings (helicalc configs, models)
+
+CONFIG_LIST = (
+    Column("name", "name", "", ""),
+    Column("rotor", "rotor", "", ""),
+    Column("blades", "blades", "", ""),
+    Column("radius_m", "radius", "m", ".4g"),
+    Column("airfoil", "airfoil", "", ""),
+)
+"""The bundled rotor files (helicalc configs); the records also carry file."""
+
+MODEL_LIST = (
+    Column("kind", "kind", "", ""),
+    Column("name", "name", "", ""),
+    Column("default", "", "", ""),
+    Column("summary", "model", "", ""),
+)
+"""The model choices (helicalc models: helicalc.models.describe)."""
+
+
+# ----------------------------------------------------------------------------- batches
+
+DESIGN_CHECK_REFERENCE = Column("reference", "reference", "", "")
+"""A design check's source shown in a batch's table, where "source" names the rotor."""
+
+
+# ----------------------------------------------------------------------------- forward flight
+
+FORWARD_BUDGET = {c.key: c for c in (
+    Column("parasite_power_w", "parasite power", "W", ".5g"),
+    Column("tail_rotor_power_w", "tail rotor power", "W", ".5g"),
+    Column("power_required_w", "power required", "W", ".5g"),
+    Column("trimmed", "trimmed", "", ""),
+)}
+"""The power curve's keys beyond the ForwardSolution's own columns."""
+
+
+def forward_columns(keys: Iterable[str]) -> list[Column]:
+    """The columns of forward-flight records for keys: the ForwardSolution fields' own
+    output(...) declarations, then FORWARD_BUDGET."""
+    from helicalc.theory.forward.solve import ForwardSolution
+
+    known = {col.key: col for _, col in output_columns(ForwardSolution)}
+    return [known.get(k) or FORWARD_BUDGET[k] for k in keys]
+
+
+DISC_SUMMARY = (
+    Column("speed_m_s", "speed", "m/s", ".4g"),
+    Column("advance_ratio", "mu", "-", ".4f"),
+    Column("stalled_share", "stalled share of disc", "-", ".3f"),
+    Column("reversed_share", "reversed-flow share", "-", ".3f"),
+    Column("max_retreating_incidence_deg", "max retreating alpha", "deg", ".4g"),
+    Column("advancing_tip_mach", "advancing tip Mach", "-", ".4f"),
+    Column("converged", "converged", "", ""),
+)
+"""The disc map's table: one row per speed (api.forward.disc_shares)."""
