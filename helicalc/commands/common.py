@@ -138,10 +138,13 @@ def header(case) -> str:
 
 
 def flight_summary(case, climb_rate=None) -> str:
+    """The flight condition on one line, for titles."""
+    from helicalc.config.build import RPM_TO_RAD_S
+
     f = case.flight
     vz = f.climb_rate if climb_rate is None else climb_rate
-    collective = "" if f.collective is None else f"collective {math.degrees(f.collective):g} deg, "
-    return (f"{collective}{f.omega * 30 / math.pi:.6g} rpm, "
+    collective = "" if f.collective_deg is None else f"collective {f.collective_deg:g} deg, "
+    return (f"{collective}{f.omega / RPM_TO_RAD_S:.6g} rpm, "
             f"climb rate {vz:g} m/s, altitude {f.altitude:g} m")
 
 

@@ -15,7 +15,6 @@ null in JSON, with its status); 3 wins over 4 when both occur.
 
 from __future__ import annotations
 
-import math
 import sys
 from functools import partial
 
@@ -61,8 +60,11 @@ def _message(text: str) -> None:
     message(text)
 
 
-def _rpm(omega):
-    return float(omega) * 30.0 / math.pi
+def _rpm(omega) -> float:
+    """A rotor speed omega [rad/s] in rpm, for titles."""
+    from helicalc.config.build import RPM_TO_RAD_S
+
+    return float(omega) / RPM_TO_RAD_S
 
 
 def _write(rows, keys, columns, title, json_out, csv_out, single_ok=None):
