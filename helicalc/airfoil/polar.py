@@ -116,7 +116,7 @@ class LinearPolar:
             cd = cd + rule.wave_drag(cl, mach, self.thickness)
         else:  # np.minimum / np.maximum: np.clip's numbers without its Python wrapper
             cl = np.minimum(np.maximum(self.lift_slope * a, -self.cl_max), self.cl_max)
-            if self.compressibility != "none":
+            if COMPRESSIBILITY[self.compressibility].active:
                 cl = COMPRESSIBILITY[self.compressibility].lift(cl, mach, self.reference_mach)
         if cl.shape == cd.shape == a.shape:  # fresh arrays of one shape already
             return cl, cd
@@ -197,7 +197,7 @@ class TablePolar:
                     read, a, mach, self.reference_mach, self.stall, self.thickness)
             cl = np.interp(a, self.alpha, self.cl[0])
             cd = np.interp(a, self.alpha, self.cd[0])
-            if self.compressibility != "none":
+            if COMPRESSIBILITY[self.compressibility].active:
                 cl = COMPRESSIBILITY[self.compressibility].lift(cl, mach, self.reference_mach)
             return cl, cd
         m = np.clip(np.broadcast_to(np.asarray(mach, dtype=float), a.shape), self.mach[0], self.mach[-1])
@@ -241,7 +241,7 @@ def mach_warning(polar, mach) -> str | None:
                 "its end rows are used there (clamped in Mach)"
             )
         return None
-    if getattr(polar, "compressibility", "none") != "none" and hi_m > MACH_CAP:
+    if COMPRESSIBILITY[getattr(polar, "compressibility", "none")].active and hi_m > MACH_CAP:
         return (
             f"{name}: M = {hi_m:.3g} above {MACH_CAP:g}; the {polar.compressibility} "
             f"factor is held at its M = {MACH_CAP:g} value"

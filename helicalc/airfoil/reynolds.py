@@ -400,7 +400,7 @@ class ReynoldsPolar:
                 lo, f, w = np.broadcast_arrays(lo, f, w)
             rows = _Rows(lo, grid.size, f, w)
             cl, cd = rows.blend(self._cl), rows.blend(self._cd)
-            if self.compressibility != "none":
+            if COMPRESSIBILITY[self.compressibility].active:
                 cl = COMPRESSIBILITY[self.compressibility].lift(cl, mach, self.reference_mach)
             return cl, cd
         with np.errstate(invalid="ignore"):
