@@ -164,7 +164,10 @@ def test_a_broken_pipe_leaves_no_file(helicalc_exe, cli_env, tmp_path):
 # ----------------------------------------------------------------------------- item 8: interrupts and stale files
 
 def _start_long_sweep(helicalc_exe, cli_env, folder):
-    proc = subprocess.Popen([helicalc_exe, "sweep", "caradonna_tung", "--stations", "20", "--vz", "0:10:0.0002",
+    """A streamed sweep that takes several seconds alone (200,001 points), so that the signal a
+    test sends after its temporary file appears lands while it runs, even on a loaded machine
+    (50,001 points could finish first there); the signal ends it at once."""
+    proc = subprocess.Popen([helicalc_exe, "sweep", "caradonna_tung", "--stations", "20", "--vz", "0:10:0.00005",
                              "--csv", "out.csv"], cwd=folder, env=cli_env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE)
     deadline = time.monotonic() + 30
