@@ -729,3 +729,23 @@ def test_grid_subset_and_join_keep_each_elements_parameters():
     for name, value in vars(grid).items():
         if isinstance(value, np.ndarray):
             assert np.array_equal(getattr(joined, name), value[both]), name
+
+
+def test_a_totals_only_solve_lets_each_blocks_stations_go():
+    """solve(..., spanwise=False) keeps memory flat in the points: each block's spanwise arrays
+    are dropped as it is integrated. 20,000 points x 100 stations keep about 190 MB of
+    spanwise arrays if they are kept (a dozen float arrays of 2e6 elements); the totals are
+    a few MB. The traced peak (numpy's allocations included) must stay below 60 MB."""
+    import tracemalloc
+
+    import helicalc
+
+    study = helicalc.load("default")
+    tracemalloc.start()
+    try:
+        result = helicalc.solve(study, spanwise=False, climb_rate_m_s=np.linspace(0.0, 10.0, 20_000))
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert result.thrust_n.size == 20_000 and bool(np.all(result.converged))
+    assert peak < 60e6, f"peak {peak / 1e6:.0f} MB"

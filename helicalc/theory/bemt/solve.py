@@ -29,6 +29,8 @@ converged when all its elements are; otherwise its totals are NaN.
 
 from __future__ import annotations
 
+import dataclasses
+
 from collections.abc import Callable
 
 import numpy as np
@@ -82,7 +84,7 @@ def solve(
         parts = []
         step = _TOTALS_BLOCKS * (options or BemtOptions()).block_points(conditions.size)
         for block in solve_blocks(rotor, conditions, options, block_points=step):
-            parts.append(block)
+            parts.append(dataclasses.replace(block, spanwise=None))  # its stations let go here
             if progress is not None:
                 progress(sum(p.conditions.size for p in parts), conditions.size)
         return RotorSolution.concatenate(parts)
