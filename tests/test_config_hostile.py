@@ -3,10 +3,13 @@ or 2, never a traceback; what is echoed from input has its control characters es
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from helicalc.airfoil.table import PolarFileError, printable
 from helicalc.config import ConfigError, RangeSyntaxError, load_study, parse_range
+from helicalc.config.errors import MAX_KEY_PARTS, deep_dotted_key
 from helicalc.resources import data_dir
 
 DEFAULT = (data_dir("configs") / "default.toml").read_text(encoding="utf-8")
@@ -25,6 +28,59 @@ def test_600_deep_nested_array(tmp_path, run_helicalc):
     path = tmp_path / "deep.toml"
     path.write_text(DEFAULT.replace("blades = 3", "blades = " + "[" * 600 + "]" * 600, 1))
     _one_line(run_helicalc("hover", path), 1, "nested too deeply")
+
+
+QUOTED = '"a.b"'
+
+
+def _dotted(parts: int, part: str = "a") -> str:
+    return ".".join([part] * parts)
+
+
+def test_deep_dotted_key_in_flight_refused_before_the_parser(tmp_path, run_helicalc):
+    # tomllib's time grows with the square of a dotted key's parts (4 s at 20,000, 46 s at
+    # 50,000): the key is refused by a linear scan before it is parsed
+    path = tmp_path / "deep.toml"
+    path.write_text(DEFAULT.replace("[flight]\n", f"[flight]\n{_dotted(20_000)} = 1\n", 1))
+    start = time.perf_counter()
+    with pytest.raises(ConfigError, match="nested too deeply") as caught:
+        load_study(path)
+    assert time.perf_counter() - start < 0.5
+    assert caught.value.key == "flight" and "20000 parts" in caught.value.message
+    _one_line(run_helicalc("hover", path), 1, "deep.toml: flight: a dotted key nested too deeply",
+              f"at most {MAX_KEY_PARTS}")
+
+
+def test_deep_dotted_table_header_refused(tmp_path):
+    path = tmp_path / "deep.toml"
+    path.write_text(DEFAULT + f"\n[{_dotted(20_000, 'x')}]\n")
+    with pytest.raises(ConfigError, match=r"\[x\.x\.x\.\.\.\]: a dotted key nested too deeply"):
+        load_study(path)
+
+
+@pytest.mark.parametrize("text, found", [
+    (f"[flight]\n{_dotted(MAX_KEY_PARTS)} = 1\n", None),  # at the limit
+    (f"[flight]\n{_dotted(MAX_KEY_PARTS + 1)} = 1\n", (MAX_KEY_PARTS + 1, 2, "flight")),
+    (f"[flight]\nx = {{{_dotted(MAX_KEY_PARTS + 1)} = 1}}\n", (MAX_KEY_PARTS + 1, 2, "flight")),  # inline table
+    (f"{' . '.join(['a'] * 40)} = 1\n", (40, 1, "top level")),  # spaces around the dots
+    (f"[flight]\n{_dotted(20, QUOTED)} = 1\n", None),  # dots inside quoted parts do not count
+    (f"[flight]\n{_dotted(40, QUOTED)} = 1\n", (40, 2, "flight")),
+    (f"[x]\ns = \"{_dotted(99)}\"\nt = '{_dotted(99)}'\n# {_dotted(99)}\n", None),  # strings, comments
+    (f'[x]\ns = """\n{_dotted(99)}\n"""\n[[y.z]]\n{_dotted(40)} = 1\n', (40, 6, "y.z")),  # lines counted
+    (f'a = [\n  [1.5, 2.5],\n]\n{_dotted(40)} = 1\n', (40, 4, "top level")),  # an array line is no header
+    ('a = "unclosed\n' + _dotted(99), None),  # the parser's syntax error
+])
+def test_deep_dotted_key_scan(text, found):
+    assert deep_dotted_key(text) == found
+
+
+def test_deep_dotted_key_scan_is_linear():
+    # texts on which a scan that backtracks would take the square of their length: strings that
+    # never end (each quote a new start), one long part
+    for text in ('\\"' * 200_000, 'a = """' + '\\"""' * 100_000, "a" * 400_000, _dotted(200_000)):
+        start = time.perf_counter()
+        deep_dotted_key(text)
+        assert time.perf_counter() - start < 1
 
 
 def test_dev_zero_and_directories_refused_unread(run_helicalc, tmp_path):

@@ -7,6 +7,7 @@ a ConfigError with line and column.
 
 from __future__ import annotations
 
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,12 @@ from helicalc.airfoil.table import printable
 
 
 MAX_FILE_BYTES = 1_000_000  # [bytes] a rotor or flight file is a few hundred; refuse more unread
+# [-] parts of one dotted key (a.b.c: 3), the longest a file may have. The deepest key of a rotor
+# file is rotor.airfoil.model (3 parts), so this is ten times as deep as any file needs. The
+# bound is there because tomllib's time grows with the square of a dotted key's parts (4 s at
+# 20,000, 46 s at 50,000): at 32 parts a key costs nothing, and a MAX_FILE_BYTES file of such
+# keys parses in about the time of one of short keys (2 s against 0.6 s, measured).
+MAX_KEY_PARTS = 32
 
 
 class ConfigError(ValueError):
@@ -153,7 +160,13 @@ def read_toml(path: Path) -> dict:
         raise ConfigError(path, None, f"file of more than {MAX_FILE_BYTES} bytes; a rotor or flight file is "
                           "a short TOML text")
     try:
-        return tomllib.loads(raw.decode("utf-8-sig"))
+        text = raw.decode("utf-8-sig")
+        deep = deep_dotted_key(text)
+        if deep is not None:
+            parts, line, table = deep
+            raise ConfigError(path, table, f"a dotted key nested too deeply ({parts} parts at line {line}; "
+                              f"at most {MAX_KEY_PARTS}: a rotor file needs three)")
+        return tomllib.loads(text)
     except RecursionError:
         raise ConfigError(path, None, "TOML nested too deeply (arrays or tables inside one another; "
                           "a rotor file needs two levels)") from None
@@ -169,6 +182,54 @@ def read_toml(path: Path) -> dict:
             message = message.replace(" (at end of document)", "")
             where = "end of file"
         raise ConfigError(path, where, f"TOML syntax error: {message}") from None
+
+
+_SEGMENT = r'[A-Za-z0-9_-]+|"(?:[^"\\\n]|\\.)*"|\'[^\'\n]*\''
+_DOT = r"[ \t]*\.[ \t]*"
+_TOKENS = re.compile(
+    r'(?P<text>"""(?:[^"\\]|\\.|"(?!""))*"{3,5}|\'\'\'(?:[^\']|\'(?!\'\'))*\'{3,5})'  # multi-line strings
+    rf"|(?P<key>(?:{_SEGMENT})(?:{_DOT}(?:{_SEGMENT}))*)"  # a key or a value, with its dots
+    r"|(?P<comment>#[^\n]*)|(?P<newline>\n)"
+    r"|(?P<unclosed>[\"'])"  # a string that does not end: the parser's syntax error
+    r"|(?P<other>[^\"'#A-Za-z0-9_\n-]+)",  # brackets, =, spaces, ... (runs of them)
+    re.DOTALL)
+_PARTS = re.compile(_SEGMENT)
+
+
+def deep_dotted_key(text: str, limit: int = MAX_KEY_PARTS) -> tuple[int, int, str] | None:
+    """The first dotted key of the TOML text with more than limit parts, as (parts, line, table):
+    its line (from 1) and the table it is in (the header's name; for a header, the header itself;
+    "top level" before any header); None when there is none. One pass over the text, in time
+    linear in its length: strings and comments are skipped, any run of parts joined by dots is
+    counted (a dotted key, or in a value a number such as 1.5, of two parts), and the scan
+    stops at a string that does not end (a syntax error the parser reports)."""
+    line, table, brackets, line_start, header = 1, "top level", 0, True, False
+    for match in _TOKENS.finditer(text):
+        kind, token = match.lastgroup, match.group()
+        if kind == "newline":
+            line, line_start = line + 1, True
+            continue
+        if kind == "unclosed":
+            return None
+        if kind == "key":
+            if token.count(".") >= limit:  # a cheap bound first: quoted parts may hold dots
+                parts = len(_PARTS.findall(token))
+                if parts > limit:
+                    return parts, line, _table_name(token) if header else table
+            if header:
+                table = token
+        elif kind == "text":
+            line += token.count("\n")
+        header = (kind == "other" and line_start and brackets == 0 and token.lstrip(" \t").startswith("["))
+        if kind == "other":
+            brackets += token.count("[") + token.count("{") - token.count("]") - token.count("}")
+        line_start = line_start and kind == "other" and not token.strip(" \t")
+    return None
+
+
+def _table_name(header: str) -> str:
+    """A header too deep to echo whole: its first parts and the rest elided."""
+    return "[" + ".".join(_PARTS.findall(header)[:3]) + "...]"
 
 
 def validate(model: type[BaseModel], data: dict, path: Path):
