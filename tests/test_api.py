@@ -109,6 +109,20 @@ def test_overrides_use_the_toml_key_names_and_limits():
         helicalc.solve(study, climb_rate_m_s=[0, 300])
 
 
+@pytest.mark.parametrize("ask", [
+    lambda p, s: p.trim(s, [True]), lambda p, s: p.ceiling(s, True), lambda p, s: p.check(s, True),
+    lambda p, s: p.trim(s, [1450.0], download_fraction=True),
+    lambda p, s: p.autorotation(s, collective_deg=np.array([True])),
+])
+def test_the_performance_questions_take_numbers_only(ask):
+    # True is not 1 kg (nor 0 %, nor 1 deg): the files' strict types, whatever numpy reads
+    from helicalc.api import performance
+
+    with pytest.raises(ConfigError, match=r"^(weight_kg|download_fraction|collective_deg): must be a number "
+                                          r"\(got True\)$"):
+        ask(performance, helicalc.load("default"))
+
+
 def test_bundled_configs_lists_every_shipped_rotor():
     names = helicalc.bundled_configs()
     assert {"default", "caradonna_tung", "tapered_tabulated"} <= set(names)

@@ -459,3 +459,10 @@ def test_an_active_root_loss_needs_a_root_cutout(tmp_path):
     assert info.value.key == "solver.root_loss" and '"prandtl" needs rotor.root_cutout_m > 0' in str(info.value)
     path = _write(tmp_path / "s.toml", _SMALL_ROTOR.format(extra="") + '[solver]\nroot_loss = "none"\n')
     assert load_study(path).options.root_loss.name == "none"
+
+
+def test_the_thrust_bound_is_the_weight_of_the_heaviest_mass():
+    from helicalc.atmosphere import GRAVITY
+    from helicalc.config.schema import MAX_MASS_KG, MAX_THRUST_N
+
+    assert MAX_MASS_KG * GRAVITY <= MAX_THRUST_N < 1.05 * MAX_MASS_KG * GRAVITY

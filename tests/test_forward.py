@@ -303,3 +303,74 @@ def test_a_long_grid_is_solved_in_blocks_with_the_same_numbers_as_point_by_point
                 assert whole.rows[i][key] == pytest.approx(value, rel=1e-12, abs=1e-9), key
             else:
                 assert whole.rows[i][key] == value, key
+
+
+BAD_AMOUNTS = (-1.0, 0.0, math.nan, math.inf, 1e308)  # [kg] or [N]: not positive, not finite, no rotor's
+
+
+def _refusal(call):
+    """The ConfigError call raises."""
+    from helicalc.config import ConfigError
+
+    with pytest.raises(ConfigError) as caught:
+        call()
+    return caught.value
+
+
+@pytest.mark.parametrize("value", BAD_AMOUNTS)
+def test_disc_refuses_the_weights_and_thrusts_forward_and_power_curve_refuse(value):
+    from helicalc.api.forward import disc, forward, power_curve
+
+    study = helicalc.load("default", stations=15, azimuths=12)
+    weight = _refusal(lambda: power_curve(study, [60.0], weight_kg=value))
+    thrust = _refusal(lambda: forward(study, speed_m_s=[60.0], trim="wind-tunnel", thrust_n=value))
+    assert (weight.key, thrust.key) == ("weight_kg", "thrust_n")
+    assert str(_refusal(lambda: disc(study, [60.0], trim="helicopter", weight_kg=value))) == str(weight)
+    assert str(_refusal(lambda: disc(study, [60.0], trim="wind-tunnel", thrust_n=value))) == str(thrust)
+
+
+def test_disc_command_refuses_them_in_one_line_exit_1(run_helicalc_many):
+    # in the API's words (those of forward and power-curve), naming the option: not "no trim"
+    # (exit 4), nor a map of a negative weight
+    from helicalc.api.forward import disc
+
+    study = helicalc.load("default")
+    jobs = {(option, value): (("disc", "--speed", "60", "--trim", trim, f"{option}={value!r}"), None)
+            for value in BAD_AMOUNTS for option, trim in (("--weight-kg", "helicopter"), ("--thrust", "wind-tunnel"))}
+    for (option, value), proc in run_helicalc_many(jobs).items():
+        key = "weight_kg" if option == "--weight-kg" else "thrust_n"
+        message = _refusal(lambda: disc(study, [60.0], trim="none", **{key: value})).message
+        assert (proc.returncode, proc.stdout) == (1, ""), (option, value, proc.stderr)
+        assert proc.stderr == f"error: command line: {option}: {message}\n"
+
+
+@pytest.mark.parametrize("call, key", [
+    (lambda s, f: f.forward(s, speed_m_s=[]), "speed_m_s"),  # not the default speed
+    (lambda s, f: f.forward(s, speed_m_s=[True]), "speed_m_s"),  # not 1 m/s
+    (lambda s, f: f.forward(s, speed_m_s=["30"]), "speed_m_s"),
+    (lambda s, f: f.forward(s, speed_m_s=[10.0], collective_deg=[]), "collective_deg"),
+    (lambda s, f: f.forward(s, speed_m_s=[10.0], shaft_angle_deg=np.array([True])), "shaft_angle_deg"),
+    (lambda s, f: f.forward(s, speed_m_s=[10.0], trim="wind-tunnel", thrust_n=True), "thrust_n"),
+    (lambda s, f: f.power_curve(s, [0.0, 40.0], weight_kg=True), "weight_kg"),  # not 1 kg
+    (lambda s, f: f.power_curve(s, [True, 40.0]), "speed_m_s"),
+    (lambda s, f: f.power_curve(s, None), "speed_m_s"),
+    (lambda s, f: f.disc(s, [60.0], trim="helicopter", weight_kg=True), "weight_kg"),
+    (lambda s, f: f.disc(s, [60.0], trim="wind-tunnel", thrust_n=b"8"), "thrust_n"),
+    (lambda s, f: f.disc(s, None, trim="none"), "speed_m_s"),
+])
+def test_the_forward_questions_take_numbers_only(call, key):
+    # a bool is not a number and an empty axis is not the default, as in the files (pydantic strict)
+    from helicalc.api import forward
+
+    assert _refusal(lambda: call(helicalc.load("default", stations=15, azimuths=12), forward)).key == key
+
+
+def test_forward_takes_numpy_axes():
+    from helicalc.api.forward import forward
+
+    study = helicalc.load("default", stations=15, azimuths=12)
+    rows = forward(study, speed_m_s=np.array([10.0, 20.0]), collective_deg=np.array([6]),
+                   shaft_angle_deg=np.array([-2.0])).rows
+    assert [r["speed_m_s"] for r in rows] == [10.0, 20.0]
+    assert all(r["collective_deg"] == pytest.approx(6.0) and r["shaft_angle_deg"] == pytest.approx(-2.0)
+               for r in rows)

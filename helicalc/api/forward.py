@@ -33,6 +33,18 @@ def _forward_axes(**axes) -> dict:
     return _validated(ForwardGrid, **axes)
 
 
+def _or(given, default):
+    """given, or default where it is None (not where it is empty: an empty axis is refused)."""
+    return default if given is None else given
+
+
+def _speeds(speed_m_s, what: str):
+    """The speeds [m/s] a question cannot do without (ConfigError when None)."""
+    if speed_m_s is None:
+        raise ConfigError(None, "speed_m_s", f"missing: {what} needs its flight speeds")
+    return speed_m_s
+
+
 def _conditions(study: Study, speed, shaft_angle, climb_rate, altitude):
     from helicalc.theory.forward import ForwardConditions
 
@@ -92,23 +104,24 @@ def forward(study: Study, speed_m_s=None, shaft_angle_deg=None, collective_deg=N
     axes = _forward_axes(
         # the base angles in degrees only to be checked against the grid's limits: the physics
         # takes the study's own radians where an axis is not given (_radians)
-        speed_m_s=speed_m_s or [f.forward_speed], shaft_angle_deg=shaft_angle_deg or [math.degrees(f.shaft_angle)],
-        collective_deg=(collective_deg or [study.base_collective_deg()])
-        if trim == "none" else None,
+        speed_m_s=_or(speed_m_s, [f.forward_speed]),
+        shaft_angle_deg=_or(shaft_angle_deg, [math.degrees(f.shaft_angle)]),
+        collective_deg=_or(collective_deg, [study.base_collective_deg()]) if trim == "none" else None,
         thrust_n=[thrust_n] if thrust_n is not None else None,
-        cyclic_lon_deg=[cyclic_lon_deg if cyclic_lon_deg is not None else math.degrees(f.cyclic_lon)],
-        cyclic_lat_deg=[cyclic_lat_deg if cyclic_lat_deg is not None else math.degrees(f.cyclic_lat)],
-        altitude_m=[altitude_m if altitude_m is not None else f.altitude],
-        climb_rate_m_s=[climb_rate_m_s if climb_rate_m_s is not None else f.climb_rate])
+        cyclic_lon_deg=[_or(cyclic_lon_deg, math.degrees(f.cyclic_lon))],
+        cyclic_lat_deg=[_or(cyclic_lat_deg, math.degrees(f.cyclic_lat))],
+        altitude_m=[_or(altitude_m, f.altitude)],
+        climb_rate_m_s=[_or(climb_rate_m_s, f.climb_rate)])
     _size(axes, MAX_FORWARD_POINTS, "speed_m_s")
     flat = _grid(**axes)
-    cond = _conditions(study, flat["speed_m_s"], _radians(flat, "shaft_angle_deg", shaft_angle_deg, f.shaft_angle),
+    cond = _conditions(study, flat["speed_m_s"],
+                       _radians(flat, "shaft_angle_deg", shaft_angle_deg is not None, f.shaft_angle),
                        flat["climb_rate_m_s"], flat["altitude_m"])
     theta1c = _radians(flat, "cyclic_lat_deg", cyclic_lat_deg is not None, f.cyclic_lat)
     theta1s = _radians(flat, "cyclic_lon_deg", cyclic_lon_deg is not None, f.cyclic_lon)
     common = dict(rotor=study.rotor, options=study.forward, flap=study.flap)
     if trim == "none":
-        collective = _radians(flat, "collective_deg", collective_deg, study.flight.collective)
+        collective = _radians(flat, "collective_deg", collective_deg is not None, study.flight.collective)
         sol = in_blocks(solve_forward, cond, {"collective": collective, "theta1c": theta1c, "theta1s": theta1s},
                         progress, **common)
     else:
@@ -136,9 +149,9 @@ def power_curve(study: Study, speed_m_s, weight_kg=None, altitude_m=None, climb_
         raise ConfigError(study.rotor_path, "helicopter",
                           "missing: power-curve needs a [helicopter] table (mass_kg, flat_plate_area_m2)")
     f = study.flight
-    axes = _forward_axes(speed_m_s=speed_m_s, weight_kg=[weight_kg if weight_kg is not None else heli.mass],
-                         altitude_m=[altitude_m if altitude_m is not None else f.altitude],
-                         climb_rate_m_s=[climb_rate_m_s if climb_rate_m_s is not None else f.climb_rate])
+    axes = _forward_axes(speed_m_s=_speeds(speed_m_s, "the power curve"), weight_kg=[_or(weight_kg, heli.mass)],
+                         altitude_m=[_or(altitude_m, f.altitude)],
+                         climb_rate_m_s=[_or(climb_rate_m_s, f.climb_rate)])
     _size(axes, MAX_FORWARD_POINTS, "speed_m_s")
     flat = _grid(**axes)
     cond = _conditions(study, flat["speed_m_s"], 0.0, flat["climb_rate_m_s"], flat["altitude_m"])
@@ -208,12 +221,15 @@ def disc(study: Study, speed_m_s, trim: str = "none", thrust_n=None, weight_kg=N
     from helicalc.methods import solve_forward, trim_propulsive, trim_wind_tunnel
 
     f = study.flight
-    speeds = _forward_axes(speed_m_s=speed_m_s)["speed_m_s"]
+    speeds = _forward_axes(speed_m_s=_speeds(speed_m_s, "a disc map"))["speed_m_s"]
     if len(speeds) > MAX_DISC_SPEEDS:
         raise ConfigError(None, "speed_m_s", f"{len(speeds)} speeds is more than {MAX_DISC_SPEEDS} for a disc map")
-    given = _forward_axes(**{k: [v] for k, v in controls.items() if v is not None})
+    # the targets and controls by the limits forward and power_curve take them by (ForwardGrid)
+    given = _forward_axes(**{k: [v] for k, v in dict(controls, thrust_n=thrust_n, weight_kg=weight_kg).items()
+                             if v is not None})
     pick = {k: given[k][0] if k in given else None for k in
-            ("shaft_angle_deg", "collective_deg", "cyclic_lon_deg", "cyclic_lat_deg", "altitude_m")}
+            ("shaft_angle_deg", "collective_deg", "cyclic_lon_deg", "cyclic_lat_deg", "altitude_m", "thrust_n",
+             "weight_kg")}
     altitude = pick["altitude_m"] if pick["altitude_m"] is not None else f.altitude
     shaft = math.radians(pick["shaft_angle_deg"]) if pick["shaft_angle_deg"] is not None else f.shaft_angle
     theta1s = math.radians(pick["cyclic_lon_deg"]) if pick["cyclic_lon_deg"] is not None else f.cyclic_lon
@@ -224,14 +240,14 @@ def disc(study: Study, speed_m_s, trim: str = "none", thrust_n=None, weight_kg=N
         if heli is None:
             raise ConfigError(study.rotor_path, "helicopter", "missing: --trim helicopter needs a [helicopter] table")
         cond = _conditions(study, speeds, 0.0, f.climb_rate, altitude)
-        mass = weight_kg if weight_kg is not None else heli.mass
+        mass = _or(pick["weight_kg"], heli.mass)
         sol = trim_propulsive(study.rotor, cond, mass * GRAVITY, heli.flat_plate_area, study.forward, study.flap,
                               keep_elements=True)
     elif trim == "wind-tunnel":
         if thrust_n is None:
             raise ConfigError(None, "thrust_n", "a wind-tunnel trim needs a thrust target")
         cond = _conditions(study, speeds, shaft, f.climb_rate, altitude)
-        sol = trim_wind_tunnel(study.rotor, cond, thrust_n, theta1c, theta1s, study.forward, study.flap,
+        sol = trim_wind_tunnel(study.rotor, cond, pick["thrust_n"], theta1c, theta1s, study.forward, study.flap,
                                keep_elements=True)
     elif trim == "none":
         collective = (math.radians(pick["collective_deg"]) if pick["collective_deg"] is not None

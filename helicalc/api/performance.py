@@ -10,6 +10,7 @@ outermost.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -44,11 +45,36 @@ class PerformanceResult:
 def _validated(grid=PerformanceGrid, **axes) -> dict:
     """The axes validated by the grid schema (helicalc.config.schema: PerformanceGrid, or
     ForwardGrid for forward flight), None dropped, as lists of floats; ConfigError naming
-    the key (helicalc.api.axial.validated_axes)."""
+    the key (helicalc.api.axial.validated_axes), also for what the schema's strict types
+    refuse though numpy would read it as a number (_numbers)."""
     from helicalc.api.axial import validated_axes
 
     given = {k: v for k, v in axes.items() if v is not None}
+    for key, value in given.items():
+        _numbers(grid, key, value)
     return {k: v.tolist() for k, v in validated_axes(grid, given).items()}
+
+
+def _numbers(grid, key: str, given) -> None:
+    """ConfigError naming key, in the words of the grid schema's strict types, when given (a
+    number or a sequence of them) holds something else that numpy would read as a number: a
+    bool (True is not 1 kg), text or bytes ("8"), a nested sequence."""
+    from pydantic import ValidationError
+
+    from helicalc.config.errors import first_error
+
+    if isinstance(given, np.ndarray) and given.dtype.kind in "iuf":
+        return
+    items = given.ravel().tolist() if isinstance(given, np.ndarray) else (
+        given if isinstance(given, (list, tuple)) else [given])
+    for item in items:
+        if isinstance(item, numbers.Real) and not isinstance(item, (bool, np.bool_)):
+            continue
+        try:
+            grid.model_validate({key: [item]})
+        except ValidationError as exc:
+            raise ConfigError(None, key, first_error(exc, grid)[1]) from None
+        raise ConfigError(None, key, f"must be a number (got {item!r})")
 
 
 def _grid(**axes):

@@ -38,7 +38,16 @@ Stations = Annotated[int, Field(ge=5, le=5000)]
 # energy balance of momentum theory (notes eq. 2.6) and would give a figure of merit > 1
 ContractionRatio = Annotated[float, Field(ge=0.7071, le=1, allow_inf_nan=False)]
 
-MassKg = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]  # gross weight [kg]
+# The gross weight a rotor carries [kg] and the thrust [N] asked of it (a wind-tunnel trim's
+# target). The heaviest rotorcraft flown, the Mil V-12 (1969), had a maximum take-off mass of
+# 105 t, the heaviest built in series, the Mi-26, has 56 t: ten times the V-12 leaves room for a study of
+# any heavier lifter and still refuses masses no rotor carries (1e308 kg, whose weight is not
+# even a finite number of newtons). The thrust bound is the weight of that mass
+# (1e6 kg x 9.81 m/s^2 = 9.8e6 N), rounded up.
+MAX_MASS_KG = 1e6
+MAX_THRUST_N = 1e7
+MassKg = Annotated[float, Field(gt=0, le=MAX_MASS_KG, allow_inf_nan=False)]  # gross weight [kg]
+ThrustN = Annotated[float, Field(gt=0, le=MAX_THRUST_N, allow_inf_nan=False)]  # rotor thrust T [N]
 DownloadFraction = Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)]  # [-] of the weight
 
 # forward flight
@@ -364,7 +373,7 @@ class ForwardGrid(PerformanceGrid):
     shaft_angle_deg: list[ShaftAngleDeg] | None = None
     cyclic_lon_deg: list[CyclicDeg] | None = None
     cyclic_lat_deg: list[CyclicDeg] | None = None
-    thrust_n: list[Annotated[float, Field(gt=0, le=1e7, allow_inf_nan=False)]] | None = None
+    thrust_n: list[ThrustN] | None = None
 
 
 class RangeSyntaxError(ValueError):
