@@ -88,10 +88,25 @@ def default_jobs() -> int:
 
 
 def _quiet_interrupts() -> None:
-    """Workers leave Ctrl-C to the parent, which stops the batch (and them) once."""
+    """A worker's start: Ctrl-C is left to the parent, which ends the batch (and the workers)
+    once; SIGTERM ends the worker at once (the parent sends it); both signals unblocked (the
+    worker was started with them held, helicalc.signals.held)."""
     import signal
 
+    from helicalc import signals
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signals.unblock()
+
+
+def _end_workers(pool) -> None:
+    """The pool's worker processes ended now (SIGTERM), whatever they are solving."""
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        try:
+            process.terminate()
+        except (OSError, ValueError, AttributeError):
+            pass
 
 
 def _start_context(start_method: str | None):
@@ -122,7 +137,9 @@ def run_batch(work: Callable, sources: Sequence, jobs: int | None = None,
     processes (default: default_jobs()); one source or jobs=1 runs in this process, with no
     pool to start. start_method: "spawn", "fork" or "forkserver" (default: _start_context's
     choice). Closing the generator early (``contextlib.closing``, a ``break`` out of
-    its loop) stops the batch: the sources not yet started are not solved."""
+    its loop) or leaving it by an exception (a broken pipe, Ctrl-C) stops the batch: the
+    sources not yet started are not solved and the workers are ended at once; SIGTERM and
+    SIGINT end them too (helicalc.signals), from before the first worker is started."""
     sources = list(sources)
     jobs = default_jobs() if jobs is None else max(1, int(jobs))
     if jobs == 1 or len(sources) <= 1:
@@ -131,12 +148,22 @@ def run_batch(work: Callable, sources: Sequence, jobs: int | None = None,
         return
     from concurrent.futures import ProcessPoolExecutor
 
+    from functools import partial
+
+    from helicalc import signals
+
     context = _start_context(start_method)
     pool = ProcessPoolExecutor(max_workers=min(jobs, len(sources)), mp_context=context,
                                initializer=_quiet_interrupts)
-    try:
-        futures = [pool.submit(solve_one, work, source) for source in sources]
-        for future in futures:
-            yield future.result()
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    finished = False
+    with signals.ending(partial(_end_workers, pool)):
+        try:
+            with signals.held():  # the workers start here: none unregistered when a signal comes
+                futures = [pool.submit(solve_one, work, source) for source in sources]
+            for future in futures:
+                yield future.result()
+            finished = True
+        finally:
+            if not finished:
+                _end_workers(pool)
+            pool.shutdown(wait=True, cancel_futures=True)

@@ -409,7 +409,8 @@ def main() -> None:
       stderr, exit 1, never a traceback and never a silent exit 0;
     - a broken pipe (``helicalc sweep ... | head -1``) ends quietly with EXIT_BROKEN_PIPE in
       every output mode, and Ctrl-C quietly with EXIT_INTERRUPTED; a file being written is
-      removed (open_output);
+      removed (open_output), a batch's workers are ended; SIGTERM and SIGINT are handled from
+      the start (helicalc.signals), before any temporary file or worker exists;
     - a closed or failing stderr is not an error (standard_streams, message)."""
     import warnings
 
@@ -417,9 +418,11 @@ def main() -> None:
     from helicalc.output.streams import message, standard_streams
     from helicalc.commands.common import EXIT_BAD_INPUT, EXIT_BROKEN_PIPE, EXIT_INTERRUPTED
 
+    from helicalc import signals
+
     exceptions = _click_exceptions()
     code = 0
-    with standard_streams(), warnings.catch_warnings():
+    with signals.guarded(), standard_streams(), warnings.catch_warnings():
         warnings.showwarning = _show_warning
         try:
             # the program is helicalc however it was started (python -m helicalc, a test runner)

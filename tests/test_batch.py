@@ -10,6 +10,8 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
+import time
 from contextlib import closing
 from functools import partial
 
@@ -296,3 +298,102 @@ def test_a_long_batch_to_a_csv_file_prints_a_summary(cli, one_by_one, tmp_path):
     assert proc.stdout.splitlines()[1] == f"62 records; written to {target}"
     rows = _csv(target.read_text(encoding="utf-8"))
     assert len(rows) == 63 and rows[0][0] == "source" and [r[0] for r in rows[1:]] == [files[0]] * 31 + [files[1]] * 31
+
+
+# ----------------------------------------------------------------------------- issue 22: workers end with their parent
+
+def _children(pid: int) -> list[int]:
+    """The child processes of pid (Linux /proc)."""
+    try:
+        with open(f"/proc/{pid}/task/{pid}/children", encoding="ascii") as f:
+            return [int(x) for x in f.read().split()]
+    except OSError:
+        return []
+
+
+def _running(pid: int) -> bool:
+    """pid exists and is not a zombie waiting to be reaped."""
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _gone(pids, timeout: float = 3.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while any(_running(p) for p in pids):
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/task"), reason="reads the workers' pids from /proc (Linux)")
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGINT"])
+def test_a_signal_to_a_batch_ends_its_workers(helicalc_exe, cli_env, tmp_path, configs_dir, signame):
+    """Real signals to the parent of a --jobs 2 batch, in a loop (at most 10 trials or 6 s):
+    both workers end with it, no temporary file is left, the parent ends with the signal's
+    status. a1e610f's parent died on SIGTERM and left both workers solving (3 of 3 trials)."""
+    import signal
+    import subprocess
+
+    paths = variants(tmp_path, configs_dir, 2)
+    signum = getattr(signal, signame)
+    started, trials = time.monotonic(), 0
+    while trials < 10 and time.monotonic() - started < 6:
+        trials += 1
+        proc = subprocess.Popen([helicalc_exe, "sweep", *map(str, paths), "--jobs", "2", "--vz", "0:10:0.001",
+                                 "--stations", "20", "--csv", "out.csv"], cwd=tmp_path, env=cli_env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        try:
+            deadline = time.monotonic() + 30
+            while len(_children(proc.pid)) < 2:
+                assert proc.poll() is None and time.monotonic() < deadline, "the workers did not start"
+                time.sleep(0.01)
+            workers = _children(proc.pid)
+            time.sleep(0.05 * trials)  # a few moments into the solve
+            proc.send_signal(signum)
+            _, err = proc.communicate(timeout=30)
+            assert proc.returncode == 128 + signum, err
+            assert b"Traceback" not in err
+            assert _gone(workers), f"workers {workers} outlived their parent"
+            assert {p.name for p in tmp_path.iterdir()} == {p.name for p in paths}
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+            for pid in _children(proc.pid):
+                os.kill(pid, signal.SIGKILL)
+    assert trials >= 3
+
+
+def _slow_run(seconds: float, source):
+    """A work function that takes its time (a rotor that is slow to solve)."""
+    from helicalc.batch import RotorRun
+
+    time.sleep(seconds if source != "first" else 0.0)
+    return RotorRun(str(source))
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="forked workers run this module's work function")
+@pytest.mark.parametrize("leave", ["exception", "close"])
+def test_leaving_a_batch_early_ends_its_workers_at_once(leave):
+    """A broken pipe (PipeClosed) or Ctrl-C raised in the loop over a batch, or the loop left
+    (--fail-fast): the workers are ended, not waited for (a1e610f waited for each to finish
+    its rotor)."""
+    import multiprocessing
+
+    from helicalc.output.files import PipeClosed
+
+    batch = run_batch(partial(_slow_run, 60.0), ["first", "slow", "slower"], jobs=2, start_method="fork")
+    assert next(batch).source == "first"
+    workers = [p.pid for p in multiprocessing.active_children()]
+    assert len(workers) == 2
+    started = time.monotonic()
+    if leave == "exception":
+        with pytest.raises(PipeClosed):
+            batch.throw(PipeClosed("stdout"))
+    else:
+        batch.close()
+    assert time.monotonic() - started < 10
+    assert _gone(workers)

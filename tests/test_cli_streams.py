@@ -348,3 +348,147 @@ def test_python_warnings_are_one_line_without_paths(run_helicalc_inprocess, tmp_
         assert line.startswith(("warning: ", "error: ")), proc.stderr
         if line.startswith("warning: "):
             assert "site-packages" not in line and "/" not in line.split("(")[-1], line
+
+
+# ----------------------------------------------------------------------------- issue 22: no output replaces an input
+
+def _rotor_files(folder, configs_dir, *names):
+    text = (configs_dir / "default.toml").read_text(encoding="utf-8")
+    for name in names:
+        (folder / name).write_text(text, encoding="utf-8")
+    return text
+
+
+@pytest.mark.parametrize("args, option, target", [
+    (["hover", "a.toml", "--junit", "a.toml"], "--junit", "a.toml"),
+    (["hover", "a.toml", "--markdown", "a.toml"], "--markdown", "a.toml"),
+    (["hover", "a.toml", "b.toml", "--junit", "b.toml"], "--junit", "b.toml"),
+    (["hover", "a.toml", "broken.toml", "--junit", "a.toml"], "--junit", "a.toml"),
+    (["hover", "a.toml", "--csv", "./a.toml"], "--csv", "./a.toml"),
+    (["climb", "a.toml", "--flight", "b.toml", "--csv", "b.toml"], "--csv", "b.toml"),
+    (["disc", "a.toml", "--speed", "60", "--csv", "a.toml"], "--csv", "a.toml"),
+    (["sweep", "a.toml", "--vz", "0:2", "--csv", "link.toml"], "--csv", "link.toml"),
+    (["hover", "a.toml", "--csv", "hard.toml"], "--csv", "hard.toml"),
+])
+def test_an_output_that_is_an_input_is_refused_before_anything_is_solved(run_helicalc, configs_dir, tmp_path, args,
+                                                                         option, target):
+    """The same file as an input (by name, through a symbolic or a hard link): exit 1, one
+    line naming the option and the file, every input as it was (a1e610f wrote over it)."""
+    text = _rotor_files(tmp_path, configs_dir, "a.toml", "b.toml")
+    (tmp_path / "broken.toml").write_text("[rotor]\nblades = 0\n", encoding="utf-8")
+    (tmp_path / "link.toml").symlink_to("a.toml")
+    os.link(tmp_path / "a.toml", tmp_path / "hard.toml")
+    proc = run_helicalc(*args, cwd=tmp_path)
+    assert proc.returncode == 1, proc.stderr
+    assert_one_line_error(proc, f"command line: {option}: {target} is also an input")
+    assert proc.stdout == ""
+    assert (tmp_path / "a.toml").read_text(encoding="utf-8") == text
+    assert (tmp_path / "b.toml").read_text(encoding="utf-8") == text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.toml", "b.toml", "broken.toml", "hard.toml", "link.toml"]
+
+
+def test_polar_convert_refuses_to_write_over_its_source(run_helicalc, repo_root, tmp_path):
+    source = tmp_path / "naca.csv"
+    run = run_helicalc("polar", "convert", "naca0012", "naca.csv", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    before = source.read_bytes()
+    proc = run_helicalc("polar", "convert", "naca.csv", str(source), cwd=tmp_path)
+    assert proc.returncode == 1
+    assert_one_line_error(proc, f"command line: OUT: {source} is also an input of the command (IN naca.csv)")
+    assert source.read_bytes() == before
+
+
+def test_outputs_beside_their_inputs_and_to_devices_are_written(run_helicalc, configs_dir, tmp_path):
+    """Only the same file is refused: another file, stdout ('-') and a device are written."""
+    _rotor_files(tmp_path, configs_dir, "a.toml")
+    proc = run_helicalc("hover", "a.toml", "--csv", "a.csv", "--junit", "a.xml", "--markdown", os.devnull,
+                        cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "a.csv").read_text().startswith("source,")
+    assert (tmp_path / "a.xml").read_text().startswith("<?xml")
+    assert run_helicalc("hover", "a.toml", "--csv", "-", cwd=tmp_path).stdout.startswith("collective_deg")
+
+
+@pytest.mark.parametrize("plot, shown", [("", "."), ("adir", "adir"), ("/dev/full", "/dev/full"),
+                                         ("a.toml", "a.toml"), ("map.gif", "map.gif")])
+@pytest.mark.parametrize("command", [["disc", "a.toml", "--speed", "60"], ["states", "a.toml"]])
+def test_a_plot_without_an_image_suffix_is_a_usage_error(run_helicalc, configs_dir, tmp_path, command, plot,
+                                                         shown):
+    """Checked before anything else (matplotlib installed or not): exit 2, one line naming
+    --plot and the allowed suffixes; nothing written (a1e610f wrote /dev/full.png, a hidden
+    .png, adir.png)."""
+    text = _rotor_files(tmp_path, configs_dir, "a.toml")
+    (tmp_path / "adir").mkdir()
+    proc = run_helicalc(*command, "--plot", plot, cwd=tmp_path)
+    assert proc.returncode == 2, proc.stderr
+    assert_one_line_error(proc, "--plot", f"{shown}: ", "(allowed: .png, .pdf, .svg")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.toml", "adir"]
+    assert list((tmp_path / "adir").iterdir()) == []
+    assert (tmp_path / "a.toml").read_text(encoding="utf-8") == text
+    assert not os.path.exists("/dev/full.png")
+
+
+# ----------------------------------------------------------------------------- issue 22: signals as a file is made
+
+SIGNAL_AS_TEMPORARY_FILE_IS_MADE = """
+import os, signal, sys, tempfile
+made = tempfile.mkstemp
+def mkstemp(*args, **kwargs):
+    made_file = made(*args, **kwargs)
+    os.kill(os.getpid(), signal.{name})
+    return made_file
+tempfile.mkstemp = mkstemp
+sys.argv[0] = "helicalc"
+from helicalc.cli import run
+run()
+"""
+
+
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGINT"])
+@pytest.mark.parametrize("args", [
+    ["sweep", "a.toml", "--vz", "0:2", "--stations", "10", "--csv", "out.csv"],
+    ["hover", "a.toml", "--stations", "10", "--junit", "out.xml"],
+    ["hover", "a.toml", "--stations", "10", "--markdown", "out.md"],
+    ["hover", "a.toml", "b.toml", "--jobs", "2", "--stations", "10", "--csv", "out.csv"],
+], ids=["sweep-csv", "junit", "markdown", "batch-csv"])
+def test_a_signal_as_the_temporary_file_is_made_leaves_nothing(cli_env, configs_dir, tmp_path, args, signame):
+    """A real signal sent the instant the temporary output file exists (tempfile.mkstemp has
+    just made it): the handler is already in place, so the file is removed and the command ends
+    with the signal's status (143, or 130 quietly for Ctrl-C). a1e610f left it behind: its
+    handler was installed after the file was made, and it had none for SIGINT."""
+    import sys
+
+    _rotor_files(tmp_path, configs_dir, "a.toml", "b.toml")
+    proc = subprocess.run([sys.executable, "-c", SIGNAL_AS_TEMPORARY_FILE_IS_MADE.format(name=signame), *args],
+                          cwd=tmp_path, env=cli_env, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 128 + getattr(signal, signame), proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.toml", "b.toml"]
+
+
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGINT"])
+def test_signals_at_any_moment_of_a_run_leave_no_temporary_file(helicalc_exe, cli_env, configs_dir, tmp_path,
+                                                                 signame):
+    """A loop of real signals sent at spread moments of short runs that write a CSV file and
+    a JUnit report (12 trials, or 10 s): whatever the moment, no temporary file is left."""
+    import random
+
+    _rotor_files(tmp_path, configs_dir, "a.toml")
+    rng = random.Random(22)
+    started, trials = time.monotonic(), 0
+    while trials < 12 and time.monotonic() - started < 10:
+        trials += 1
+        proc = subprocess.Popen([helicalc_exe, "sweep", "a.toml", "--vz", "0:20", "--stations", "10", "--csv",
+                                 "out.csv", "--junit", "out.xml"], cwd=tmp_path, env=cli_env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        time.sleep(rng.uniform(0.2, 0.9))
+        proc.send_signal(getattr(signal, signame))
+        _, err = proc.communicate(timeout=30)
+        # -signum: the signal came while Python was still starting, before any file could exist
+        assert proc.returncode in (0, 128 + getattr(signal, signame), -getattr(signal, signame)), err
+        assert b"Traceback" not in err or proc.returncode < 0
+        names = {p.name for p in tmp_path.iterdir()}
+        assert names <= {"a.toml", "out.csv", "out.xml"}, names  # each file whole or absent
+        for name in ("out.csv", "out.xml"):
+            (tmp_path / name).unlink(missing_ok=True)
+    assert trials >= 3

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -171,3 +172,30 @@ def test_save_figure_refuses_what_it_cannot_write(tmp_path, monkeypatch, name, r
     with pytest.raises(OutputError, match=reason):
         files.save_figure(_Figure(), name)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("name, reason", [("adir", "is a folder"), ("adir.png", "is a folder"),
+                                          ("/dev/full", "unknown format '(none)'"), ("map", "unknown format")])
+def test_a_plot_needs_a_file_name_with_an_image_suffix(tmp_path, monkeypatch, name, reason):
+    """The one rule of a plot's name (plot_target_problem, what the command line checks first):
+    a folder, a device or a name without an image suffix is refused naming the allowed ones;
+    a1e610f's disc plot wrote adir.png, /dev/full.png."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "adir").mkdir()
+    (tmp_path / "adir.png").mkdir()
+    problem = files.plot_target_problem(name)
+    assert reason in problem and "(allowed: .png, .pdf, .svg" in problem
+    with pytest.raises(OutputError, match=re.escape(reason)):
+        files.save_figure(_Figure(), name)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["adir", "adir.png"]
+    assert files.plot_target_problem("states.PNG") is None
+
+
+def test_the_disc_plot_is_written_through_save_figure(tmp_path, monkeypatch):
+    """disc --plot renders to a temporary file beside the target, then renames it (save_figure)."""
+    import inspect
+
+    from helicalc.commands import disc_plot
+
+    assert "save_figure(fig, path" in inspect.getsource(disc_plot.plot_disc)
+    assert "savefig" not in inspect.getsource(disc_plot.plot_disc)

@@ -8,7 +8,8 @@ import numpy as np
 def plot_disc(solution, path) -> None:
     """Incidence over the disc of each converged point, seen from above with the advancing
     side (psi = 90 deg) on the right and the tail (psi = 0) at the bottom; reversed flow
-    hatched, stalled elements outlined. path: the PNG file."""
+    hatched, stalled elements outlined. path: the image file (helicalc.output.files.save_figure:
+    written whole or not at all)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -39,5 +40,9 @@ def plot_disc(solution, path) -> None:
                      "advancing side right; stall outlined, reversed flow hatched", fontsize=9)
         fig.colorbar(mesh, ax=ax, shrink=0.7, pad=0.14, label="incidence [deg]")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    from helicalc.output.files import save_figure
+
+    try:
+        save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)

@@ -30,12 +30,17 @@ OVERRIDE = "override"  # a key of helicalc.load's overrides
 RANGE = "range"  # a:b[:step] or a value, parsed into a list of numbers
 VALUE = "value"  # the command's own
 
+INPUT = "input"  # a file the command reads (or a bundled name)
+OUTPUT_FILE = "output"  # a file the command writes ("-": stdout)
+PLOT_FILE = "plot"  # an image file the command writes (helicalc.output.files.PLOT_SUFFIXES)
+
 
 @dataclass(frozen=True)
 class Opt:
     """One command-line option or argument: param, the Python parameter (and typer's) name;
     name, the option on the command line (--altitude, --swirl/--no-swirl; None for an
-    argument); key, the study key it gives; role, what the command does with it."""
+    argument); key, the study key it gives; role, what the command does with it; file, a
+    file it names: INPUT, OUTPUT_FILE or PLOT_FILE (check_files), None for none."""
 
     param: str
     name: str | None
@@ -45,11 +50,17 @@ class Opt:
     key: str | None = None
     role: str = VALUE
     settings: dict = field(default_factory=dict)
+    file: str | None = None
 
     @property
     def flag(self) -> str | None:
         """The option's (first) flag, as messages name it: --swirl of --swirl/--no-swirl."""
         return None if self.name is None else self.name.split("/")[0]
+
+    @property
+    def shown(self) -> str:
+        """How messages name it: its flag, or an argument's metavar (ROTOR, OUT)."""
+        return self.flag or self.settings.get("metavar") or self.param.upper()
 
     def variant(self, **changes) -> Opt:
         """The same option (name, key) with other help, type, default, role or settings."""
@@ -172,6 +183,7 @@ class Command:
         self.function, self.opts = fn, opts
 
     def __call__(self, **given):
+        check_files(self.opts, given)
         return self.function(CommandOptions(self.opts, given))
 
     @property
@@ -203,6 +215,70 @@ def bad_value(option: str, message: str) -> Exception:
     from helicalc.config import ConfigError
 
     return ConfigError(None, option, message)
+
+
+def _given_files(opts, values, kind: str):
+    """(option, file name) of every file of that kind given (a list option: each of its names)."""
+    for opt in opts:
+        if opt.file != kind or values.get(opt.param) is None:
+            continue
+        given = values[opt.param]
+        for name in given if isinstance(given, (list, tuple)) else (given,):
+            yield opt, str(name)
+
+
+def _same_file(output: str, inputs: list[str]) -> str | None:
+    """The input that output would overwrite: the same file (os.path.samefile where both exist,
+    the resolved paths otherwise), or None. An output that exists and is not a regular file (a
+    device, a pipe: /dev/stdout) is written directly, never replaced: it overwrites nothing."""
+    import os
+
+    try:
+        out_exists = os.path.exists(output)
+        if out_exists and not os.path.isfile(output):
+            return None
+        resolved = os.path.realpath(output)
+    except (OSError, ValueError):  # a name the file system refuses: the writer says so
+        return None
+    for name in inputs:
+        try:
+            if out_exists and os.path.exists(name):
+                if os.path.samefile(output, name):
+                    return name
+            elif resolved == os.path.realpath(name):
+                return name
+        except (OSError, ValueError):
+            continue
+    return None
+
+
+def check_files(opts, values: dict) -> None:
+    """The files a command names, before it runs (Command calls it: every command, once): a plot
+    file name that cannot take an image (empty, a folder, a suffix outside
+    helicalc.output.files.PLOT_SUFFIXES) is a usage error (2); an output file (--csv, --junit,
+    --markdown, --plot, polar convert's OUT) that is the same file as one of the command's
+    inputs (a rotor file, --flight, a polar) is bad input (1), so that no output ever replaces
+    an input. Both name the option and the file."""
+    plots = list(_given_files(opts, values, PLOT_FILE))
+    if plots:
+        from helicalc.output.files import plot_target_problem
+
+        for opt, name in plots:
+            problem = plot_target_problem(name)
+            if problem is not None:
+                raise typer.BadParameter(f"{name or '(empty)'}: {problem}", param_hint=opt.shown)
+    inputs = list(_given_files(opts, values, INPUT))
+    if not inputs:
+        return
+    names = [name for _, name in inputs]
+    for opt, name in list(_given_files(opts, values, OUTPUT_FILE)) + plots:
+        if name == "-":
+            continue
+        same = _same_file(name, names)
+        if same is not None:
+            what = next(o.shown for o, n in inputs if n == same)
+            raise bad_value(opt.shown, f"{name} is also an input of the command ({what} {same}): "
+                            "an output never replaces an input; give another file")
 
 
 def _limits_text(gt, ge, lt, le) -> str:
@@ -297,12 +373,13 @@ def _tip_loss_help() -> str:
 
 ROTOR = declare("rotor", None, "Rotor TOML file, or the name of a bundled rotor (helicalc configs); "
                 "default: the bundled generic light-helicopter rotor.", Path | None,
-                settings=dict(show_default=False, readable=False))
+                settings=dict(show_default=False, readable=False), file=INPUT)
 ROTORS = declare("rotors", None, "Rotor TOML files, or names of bundled rotors (helicalc configs); several give a "
                  "batch (shell globs work); default: the bundled generic light-helicopter rotor.",
-                 list[Path] | None, settings=dict(show_default=False, readable=False, metavar="ROTOR"))
+                 list[Path] | None, settings=dict(show_default=False, readable=False, metavar="ROTOR"),
+                 file=INPUT)
 FLIGHT = declare("flight", "--flight", "Flight TOML file overriding the rotor file's [flight].", Path | None,
-                 settings=dict(readable=False))
+                 settings=dict(readable=False), file=INPUT)
 
 COLLECTIVE = declare("collective", "--collective", "Collective pitch theta_75 [deg].", float | None,
                      key="collective_deg", role=OVERRIDE)
@@ -353,13 +430,14 @@ RATIO = declare("ratios", "--ratio", "V_z / v_h values: a:b[:step] or a value.",
 MEASURED = declare("measured", "--measured", "Instead, compare the Castles & Gray (1951) run-4 measurements with "
                    "the curve.", bool, False)
 PLOT = declare("plot", "--plot", "Also draw the curve, the state regions and the measurements (needs matplotlib).",
-               Path | None, settings=dict(metavar="FILE.png"))
+               Path | None, settings=dict(metavar="FILE.png"), file=PLOT_FILE)
 SPANWISE = declare("spanwise", "--spanwise", "Add the spanwise distribution.", bool, False)
 FAIL_ON = declare("fail_on", "--fail-on", "warning: exit 6 when a design check is outside its typical range "
                   "(a batch gate).", str | None, settings=dict(metavar="warning"))
 
 JSON = declare("json_out", "--json", "Write JSON to stdout instead of a table.", bool, False)
-CSV = declare("csv_out", "--csv", "Write CSV to PATH ('-' for stdout).", str | None, settings=dict(metavar="PATH"))
+CSV = declare("csv_out", "--csv", "Write CSV to PATH ('-' for stdout).", str | None, settings=dict(metavar="PATH"),
+              file=OUTPUT_FILE)
 JOBS = declare("jobs", "--jobs", "Worker processes of a batch (default: the machine's cores; 1: in this process).",
                int | None, settings=dict(show_default=False))
 FAIL_FAST = declare("fail_fast", "--fail-fast", "Stop a batch at the first rotor that fails.", bool, False)
@@ -367,9 +445,9 @@ REQUIRE = declare("require", "--require", "A requirement on every record, e.g. '
                   "(repeatable; OP: < <= > >= == !=); exit 6 when a record fails it.", list[str] | None,
                   settings=dict(metavar="'KEY OP NUMBER'"))
 JUNIT = declare("junit", "--junit", "Write a JUnit XML report (a test case per rotor and gate) to FILE.", str | None,
-                settings=dict(metavar="FILE"))
+                settings=dict(metavar="FILE"), file=OUTPUT_FILE)
 MARKDOWN = declare("markdown", "--markdown", "Write a Markdown summary table to FILE.", str | None,
-                   settings=dict(metavar="FILE"))
+                   settings=dict(metavar="FILE"), file=OUTPUT_FILE)
 
 VERSION = declare("version", "--version", "Print the version and exit.", bool, False)
 REYNOLDS = declare("reynolds", "--reynolds", "Reynolds number, for a polar with several (default: the file's "

@@ -24,17 +24,27 @@ from pathlib import Path
 import typer
 
 from helicalc.commands.common import error, handles_input_errors, warn_all
-from helicalc.commands.options import ALPHA, MACH, OUTPUT, REYNOLDS, Opt, check_option, command
+from helicalc.commands.options import (
+    ALPHA,
+    INPUT,
+    MACH,
+    OUTPUT,
+    OUTPUT_FILE,
+    REYNOLDS,
+    Opt,
+    check_option,
+    command,
+)
 
 polar_app = typer.Typer(help="Section polars: list the bundled ones, show one, convert between formats.",
                         no_args_is_help=True)
 
 POLAR = Opt("polar", None, "A bundled polar's name (see 'helicalc polar list') or a polar file (C81, XFOIL, CSV or "
-            "TOML).", str, ..., settings=dict(metavar="NAME|PATH", show_default=False))
+            "TOML).", str, ..., settings=dict(metavar="NAME|PATH", show_default=False), file=INPUT)
 CONVERT_IN = Opt("source", None, "Polar to convert: a bundled name or a file (C81, XFOIL, CSV, TOML).", str, ...,
-                 settings=dict(metavar="IN", show_default=False))
+                 settings=dict(metavar="IN", show_default=False), file=INPUT)
 CONVERT_OUT = Opt("target", None, "File to write: .c81 (C81 table) or .csv (native CSV).", Path, ...,
-                  settings=dict(metavar="OUT", show_default=False))
+                  settings=dict(metavar="OUT", show_default=False), file=OUTPUT_FILE)
 CONVERT_REYNOLDS = REYNOLDS.variant(help="For a polar with several Reynolds numbers: which one to write (C81 has no "
                                          "Reynolds dimension: default the file's default one; CSV: default all of "
                                          "them).")

@@ -32,7 +32,7 @@ CASES = Opt("cases", None, "Case names (default: all; see --list).", list[str] |
 @validate_app.command("validate")
 @handles_input_errors
 @command(CASES, *OUTPUT, PLOT.variant(help="Write one PNG per case into DIR (needs the plot extra).",
-                                      settings=dict(metavar="DIR")),
+                                      settings=dict(metavar="DIR"), file=None),
          MARKDOWN.variant(help="Write the tables as Markdown: into FILE between its generated-tables markers, a "
                                "new FILE, or '-' for stdout."), FAST, LIST)
 def validate(options):

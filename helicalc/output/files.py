@@ -5,8 +5,9 @@ a closed stdout or a failed write is an OutputError, a broken pipe PipeClosed); 
 existing device or pipe is written directly; a regular file is written through a
 temporary file in its folder and renamed over the target when it is finished
 (_Temporary, also save_figure's), so a reader never sees half a file, and while
-the temporary file exists SIGTERM removes it (the signal handling lives here,
-once). OutputError says which file could not be written and why, on one line.
+the temporary file exists SIGTERM and SIGINT remove it (helicalc.signals). OutputError
+says which file could not be written and why, on one line. check_plot_target: the one rule
+of a plot's file name (PLOT_SUFFIXES).
 """
 
 from __future__ import annotations
@@ -143,24 +144,32 @@ class _Direct:
 class _Temporary:
     """A temporary file beside path (same folder, so the rename cannot cross file systems) that
     either becomes path (put_in_place: path's mode kept, else 0666 less the umask) or disappears
-    (remove); while it exists, SIGTERM removes it and ends the process (128 + 15). The one
-    mechanism of every atomic write: text files (_Atomic) and figures (save_figure). fd: its
-    open descriptor, the caller's to use or close; raises OSError when it cannot be made."""
+    (remove); from the moment it exists, SIGTERM and SIGINT remove it (helicalc.signals: made
+    and registered with both signals held, so that none can come between). The one mechanism
+    of every atomic write: text files (_Atomic) and figures (save_figure). fd: its open
+    descriptor, the caller's to use or close; raises OSError when it cannot be made."""
 
     def __init__(self, path: Path, suffix: str):
+        from helicalc import signals
+
         self.path = path
         folder = path.parent if str(path.parent) else Path(".")
-        self.fd, self.name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=folder)
-        self._previous_sigterm = _on_sigterm_remove(self.name)
+        with signals.held():
+            self.fd, self.name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=folder)
+            signals.add_file(self.name)
 
     def put_in_place(self) -> None:
+        from helicalc import signals
+
         os.chmod(self.name, _file_mode(self.path))
         os.replace(self.name, self.path)
-        _restore_sigterm(self._previous_sigterm)
+        signals.discard_file(self.name)
 
     def remove(self) -> None:
+        from helicalc import signals
+
         _remove_quietly(self.name)
-        _restore_sigterm(self._previous_sigterm)
+        signals.discard_file(self.name)
 
 
 def _remove_quietly(name: str) -> None:
@@ -168,38 +177,6 @@ def _remove_quietly(name: str) -> None:
         os.unlink(name)
     except OSError:
         pass
-
-
-_NO_HANDLER = object()
-
-
-def _on_sigterm_remove(tmp: str):
-    """While a temporary output file exists, SIGTERM removes it and ends the process with the
-    signal's usual exit status (128 + 15); returns the previous handler (main thread only)."""
-    import signal
-    import threading
-
-    if threading.current_thread() is not threading.main_thread():
-        return _NO_HANDLER
-
-    def handler(signum, frame):
-        _remove_quietly(tmp)
-        os._exit(128 + signum)
-
-    try:
-        return signal.signal(signal.SIGTERM, handler)
-    except (ValueError, OSError):
-        return _NO_HANDLER
-
-
-def _restore_sigterm(previous) -> None:
-    import signal
-
-    if previous is not _NO_HANDLER and previous is not None:
-        try:
-            signal.signal(signal.SIGTERM, previous)
-        except (ValueError, OSError):
-            pass
 
 
 class _Atomic:
@@ -289,21 +266,38 @@ def write_output(text: str, target: str) -> None:
         out.write(text)
 
 
-def save_figure(fig, target, dpi: int = 120) -> Path:
-    """Save a matplotlib figure to target atomically (_Temporary: a temporary file, then rename).
+PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps", ".jpg", ".jpeg", ".tif", ".tiff", ".webp")
+"""The file names a plot may have: the image formats matplotlib writes with its own backends."""
 
-    The format comes from the suffix and must be one matplotlib writes (.png,
-    .pdf, .svg, ...); a folder, an empty name or an unknown suffix raise
-    OutputError naming the file. Returns the path written.
+
+def plot_target_problem(target) -> str | None:
+    """Why target cannot name a plot (empty, a folder, a suffix not in PLOT_SUFFIXES), or None.
+    The one rule of a plot's file name: the command line refuses such a name before anything
+    is solved (a usage error, helicalc.commands.options.check_files), save_figure when it is
+    called (OutputError)."""
+    path = Path(str(target))
+    allowed = f"(allowed: {', '.join(PLOT_SUFFIXES)})"
+    if not str(target):
+        return f"give a file name such as states.png {allowed}"
+    if path.is_dir():
+        return f"is a folder: give a file name such as states.png {allowed}"
+    if path.suffix.lower() not in PLOT_SUFFIXES:
+        return f"unknown format {path.suffix or '(none)'!r} {allowed}"
+    return None
+
+
+def save_figure(fig, target, dpi: int = 120) -> Path:
+    """Save a matplotlib figure to target atomically (_Temporary: a temporary file beside it,
+    then rename), as every output file is written.
+
+    The format comes from the suffix (PLOT_SUFFIXES); a folder, an empty name or another
+    suffix raise OutputError naming the file (plot_target_problem). Returns the path written.
     """
+    problem = plot_target_problem(target)
+    if problem is not None:
+        raise OutputError(f"{target or '(empty)'}: cannot write plot: {problem}")
     path = Path(target)
-    if not str(target) or path.is_dir():
-        raise OutputError(f"{target or '(empty)'}: cannot write plot: give a file name such as states.png")
     suffix = path.suffix.lower().lstrip(".")
-    supported = fig.canvas.get_supported_filetypes()
-    if suffix not in supported:
-        allowed = ", ".join(f".{k}" for k in sorted(supported))
-        raise OutputError(f"{target}: cannot write plot: unknown format {path.suffix or '(none)'!r} (allowed: {allowed})")
     try:
         tmp = _Temporary(path, f".{suffix}")
         os.close(tmp.fd)

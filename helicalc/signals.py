@@ -1,0 +1,158 @@
+"""What SIGTERM and SIGINT leave behind: nothing. The one home of helicalc's signal handling.
+
+While anything is registered here (a temporary output file, helicalc.output.files; a batch's
+worker processes, helicalc.batch) or a ``guarded()`` block is open (the command line's whole
+run, helicalc.cli.main), SIGTERM and SIGINT are handled: the registered files are removed
+and the registered workers ended (``ending``), then SIGTERM ends the process with the
+signal's usual exit status (128 + 15) and SIGINT goes on as before (KeyboardInterrupt: the
+command line ends quietly, 130). A signal whose disposition was "ignore" (a background job
+of a script ignores SIGINT) stays ignored. ``held()`` delays both signals while a file or a
+process is being made and registered, so that none arrives between the two; a forked child
+starts with nothing registered (its parent's files are not its own). Main thread only,
+elsewhere a no-op (signal.signal's rule); standard library only.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+from contextlib import contextmanager
+
+HANDLED = (signal.SIGTERM, signal.SIGINT)
+
+_files: set[str] = set()  # temporary files to remove
+_endings: list = []  # callables ending worker processes
+_previous: dict = {}  # signal number -> the handler before ours, while ours is installed
+_users = 0  # open guarded() blocks and registrations
+
+
+def _in_main_thread() -> bool:
+    return threading.current_thread() is threading.main_thread()
+
+
+def clean_up() -> None:
+    """Remove the registered temporary files and end the registered workers (the handlers'
+    work; also safe to call at any time)."""
+    for end in list(_endings):
+        try:
+            end()
+        except Exception:  # noqa: BLE001 - cleaning up on the way out: nothing may stop it
+            pass
+    for name in list(_files):
+        try:
+            os.unlink(name)
+        except OSError:
+            pass
+        discard_file(name)
+
+
+def _handler(signum, frame):
+    previous = _previous.get(signum)  # before clean_up, whose last discard_file may restore it
+    clean_up()
+    if callable(previous):  # SIGINT's default_int_handler (KeyboardInterrupt), a caller's own
+        return previous(signum, frame)
+    os._exit(128 + signum)
+
+
+def _install() -> None:
+    global _users
+    _users += 1
+    if _users > 1 or not _in_main_thread():
+        return
+    for signum in HANDLED:
+        try:
+            previous = signal.getsignal(signum)
+            if previous is signal.SIG_IGN:
+                continue
+            signal.signal(signum, _handler)
+            _previous[signum] = previous
+        except (ValueError, OSError):
+            pass
+
+
+def _release() -> None:
+    global _users
+    _users -= 1
+    if _users > 0 or not _in_main_thread():
+        return
+    for signum, previous in list(_previous.items()):
+        try:
+            signal.signal(signum, signal.SIG_DFL if previous is None else previous)
+        except (ValueError, OSError):
+            pass
+        del _previous[signum]
+
+
+@contextmanager
+def guarded():
+    """The handlers in place for the block (nested blocks and registrations share them)."""
+    _install()
+    try:
+        yield
+    finally:
+        _release()
+
+
+@contextmanager
+def held():
+    """SIGTERM and SIGINT delayed (blocked) for the block: delivered when it ends. Around the
+    making and the registering of a file or a process. A process started inside inherits the
+    block: it must unblock them itself (``unblock``)."""
+    if not hasattr(signal, "pthread_sigmask") or not _in_main_thread():
+        yield
+        return
+    signal.pthread_sigmask(signal.SIG_BLOCK, HANDLED)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, HANDLED)
+
+
+def unblock() -> None:
+    """SIGTERM and SIGINT no longer blocked (a process started inside held())."""
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, HANDLED)
+
+
+def add_file(name: str) -> None:
+    """A temporary file a signal removes (the handlers installed while it is registered)."""
+    _install()
+    _files.add(name)
+
+
+def discard_file(name: str) -> None:
+    """The file no longer a signal's to remove (put in place or removed)."""
+    if name in _files:
+        _files.discard(name)
+        _release()
+
+
+@contextmanager
+def ending(end):
+    """For the block, a signal calls end() (ending worker processes) before the process goes."""
+    _install()
+    _endings.append(end)
+    try:
+        yield
+    finally:
+        _endings.remove(end)
+        _release()
+
+
+def _forget() -> None:
+    """A forked child's start: nothing of its parent's to clean up, no handler of ours."""
+    global _users
+    _files.clear()
+    _endings.clear()
+    _users = 0
+    for signum, previous in list(_previous.items()):
+        try:
+            signal.signal(signum, signal.SIG_DFL if previous is None else previous)
+        except (ValueError, OSError):
+            pass
+    _previous.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget)

@@ -1,0 +1,74 @@
+"""helicalc.signals: what SIGTERM and SIGINT clean up, in this process (the console script's
+signals are tested in test_cli_streams.py and test_batch.py)."""
+
+from __future__ import annotations
+
+import os
+import signal
+
+import pytest
+
+from helicalc import signals
+
+
+def test_the_handlers_are_in_place_while_guarded_and_restored_after():
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with signals.guarded():
+        assert signal.getsignal(signal.SIGINT) is signals._handler
+        with signals.guarded():
+            assert signal.getsignal(signal.SIGTERM) is signals._handler
+        assert signal.getsignal(signal.SIGTERM) is signals._handler
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+def test_an_ignored_signal_stays_ignored():
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with signals.guarded():
+            assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+            assert signal.getsignal(signal.SIGTERM) is signals._handler
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_sigint_removes_the_registered_files_then_interrupts(tmp_path):
+    name = tmp_path / ".out.csv.tmp"
+    name.write_text("half a file")
+    signals.add_file(str(name))
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+    finally:
+        signals.discard_file(str(name))
+    assert not name.exists()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_a_signal_held_is_delivered_after_the_block(tmp_path):
+    """held(): nothing comes between making a file and registering it."""
+    ended = []
+    with signals.ending(lambda: ended.append(True)):
+        with pytest.raises(KeyboardInterrupt):
+            with signals.held():
+                os.kill(os.getpid(), signal.SIGINT)
+                for _ in range(1000):  # bytecodes where an unheld signal would be handled
+                    pass
+                assert ended == []
+    assert ended == [True]
+
+
+def test_a_forked_child_starts_with_nothing_of_its_parents(tmp_path):
+    """A worker forked while the parent writes a file must not remove it on its own SIGTERM."""
+    name = tmp_path / ".out.csv.tmp"
+    name.write_text("the parent's")
+    signals.add_file(str(name))
+    try:
+        pid = os.fork() if hasattr(os, "fork") else pytest.skip("fork")
+        if pid == 0:
+            code = 0 if not signals._files and signal.getsignal(signal.SIGTERM) is not signals._handler else 1
+            os._exit(code)
+        _, status = os.waitpid(pid, 0)
+        assert os.waitstatus_to_exitcode(status) == 0
+        assert name.exists()
+    finally:
+        signals.discard_file(str(name))
