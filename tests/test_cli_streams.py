@@ -492,3 +492,17 @@ def test_signals_at_any_moment_of_a_run_leave_no_temporary_file(helicalc_exe, cl
         for name in ("out.csv", "out.xml"):
             (tmp_path / name).unlink(missing_ok=True)
     assert trials >= 3
+
+
+def test_an_output_that_is_a_polar_the_rotor_file_names_is_refused(run_helicalc, configs_dir, tmp_path):
+    """The polar file a rotor file reads (airfoil = "my.csv", beside it) is an input too."""
+    assert run_helicalc("polar", "convert", "naca0012", "my.csv", cwd=tmp_path).returncode == 0
+    polar = (tmp_path / "my.csv").read_bytes()
+    text = (configs_dir / "default.toml").read_text(encoding="utf-8")
+    assert text.count('airfoil = "naca0012"') >= 1
+    (tmp_path / "p.toml").write_text(text.replace('airfoil = "naca0012"', 'airfoil = "my.csv"'), encoding="utf-8")
+    for args in (["hover", "p.toml", "--csv", "my.csv"], ["hover", "p.toml", "--markdown", "./my.csv"]):
+        proc = run_helicalc(*args, cwd=tmp_path)
+        assert proc.returncode == 1
+        assert_one_line_error(proc, "is also an input of the command (the polar of ROTOR p.toml: my.csv)")
+        assert (tmp_path / "my.csv").read_bytes() == polar

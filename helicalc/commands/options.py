@@ -31,6 +31,7 @@ RANGE = "range"  # a:b[:step] or a value, parsed into a list of numbers
 VALUE = "value"  # the command's own
 
 INPUT = "input"  # a file the command reads (or a bundled name)
+ROTOR_INPUT = "rotor"  # a rotor file (or a bundled name): it and the polar files it names are read
 OUTPUT_FILE = "output"  # a file the command writes ("-": stdout)
 PLOT_FILE = "plot"  # an image file the command writes (helicalc.output.files.PLOT_SUFFIXES)
 
@@ -40,7 +41,7 @@ class Opt:
     """One command-line option or argument: param, the Python parameter (and typer's) name;
     name, the option on the command line (--altitude, --swirl/--no-swirl; None for an
     argument); key, the study key it gives; role, what the command does with it; file, a
-    file it names: INPUT, OUTPUT_FILE or PLOT_FILE (check_files), None for none."""
+    file it names: INPUT, ROTOR_INPUT, OUTPUT_FILE or PLOT_FILE (check_files), None for none."""
 
     param: str
     name: str | None
@@ -257,8 +258,8 @@ def check_files(opts, values: dict) -> None:
     file name that cannot take an image (empty, a folder, a suffix outside
     helicalc.output.files.PLOT_SUFFIXES) is a usage error (2); an output file (--csv, --junit,
     --markdown, --plot, polar convert's OUT) that is the same file as one of the command's
-    inputs (a rotor file, --flight, a polar) is bad input (1), so that no output ever replaces
-    an input. Both name the option and the file."""
+    inputs (a rotor file and the polar files it names, --flight, a polar) is bad input (1), so
+    that no output ever replaces an input. Both name the option and the file."""
     plots = list(_given_files(opts, values, PLOT_FILE))
     if plots:
         from helicalc.output.files import plot_target_problem
@@ -267,17 +268,22 @@ def check_files(opts, values: dict) -> None:
             problem = plot_target_problem(name)
             if problem is not None:
                 raise typer.BadParameter(f"{name or '(empty)'}: {problem}", param_hint=opt.shown)
-    inputs = list(_given_files(opts, values, INPUT))
-    if not inputs:
+    outputs = [(opt, name) for opt, name in list(_given_files(opts, values, OUTPUT_FILE)) + plots if name != "-"]
+    if not outputs:
         return
-    names = [name for _, name in inputs]
-    for opt, name in list(_given_files(opts, values, OUTPUT_FILE)) + plots:
-        if name == "-":
-            continue
-        same = _same_file(name, names)
+    inputs = [(f"{opt.shown} {name}", name) for opt, name in _given_files(opts, values, INPUT)]
+    rotors = list(_given_files(opts, values, ROTOR_INPUT))
+    if rotors:
+        from helicalc.config.build import input_files
+
+        for opt, name in rotors:
+            inputs.append((f"{opt.shown} {name}", name))
+            inputs += [(f"the polar of {opt.shown} {name}: {polar}", str(polar)) for polar in input_files(name)[1:]]
+    for opt, name in outputs:
+        same = _same_file(name, [n for _, n in inputs])
         if same is not None:
-            what = next(o.shown for o, n in inputs if n == same)
-            raise bad_value(opt.shown, f"{name} is also an input of the command ({what} {same}): "
+            what = next(text for text, n in inputs if n == same)
+            raise bad_value(opt.shown, f"{name} is also an input of the command ({what}): "
                             "an output never replaces an input; give another file")
 
 
@@ -373,11 +379,11 @@ def _tip_loss_help() -> str:
 
 ROTOR = declare("rotor", None, "Rotor TOML file, or the name of a bundled rotor (helicalc configs); "
                 "default: the bundled generic light-helicopter rotor.", Path | None,
-                settings=dict(show_default=False, readable=False), file=INPUT)
+                settings=dict(show_default=False, readable=False), file=ROTOR_INPUT)
 ROTORS = declare("rotors", None, "Rotor TOML files, or names of bundled rotors (helicalc configs); several give a "
                  "batch (shell globs work); default: the bundled generic light-helicopter rotor.",
                  list[Path] | None, settings=dict(show_default=False, readable=False, metavar="ROTOR"),
-                 file=INPUT)
+                 file=ROTOR_INPUT)
 FLIGHT = declare("flight", "--flight", "Flight TOML file overriding the rotor file's [flight].", Path | None,
                  settings=dict(readable=False), file=INPUT)
 

@@ -393,6 +393,34 @@ def resolve_source(source) -> tuple[Path, str]:
     return path, text
 
 
+def input_files(source=None) -> list[Path]:
+    """The files a study of source reads (resolve_source): the rotor file and the polar files
+    its [rotor] and [tail_rotor] name, found as load_study finds them. What cannot be read,
+    validated or found is left out: load_study reports it (this only lists, for the command
+    line's check that no output replaces an input)."""
+    from helicalc.airfoil.library import polar_path
+    from helicalc.airfoil.readers import PolarFileError
+
+    unreadable = (ConfigError, PolarFileError, OSError, ValueError)
+    try:
+        path, _ = resolve_source(source)
+    except unreadable:
+        return []
+    files = [path]
+    try:
+        parsed = load_rotor_file(path)
+    except unreadable:
+        return files
+    for section in (parsed.rotor, getattr(parsed, "tail_rotor", None)):
+        airfoil = getattr(section, "airfoil", None)
+        if isinstance(airfoil, str):
+            try:
+                files.append(polar_path(airfoil, path.parent))
+            except unreadable:
+                pass
+    return files
+
+
 def _merge(*sections: BaseModel) -> dict:
     merged: dict = {}
     for section in sections:
