@@ -137,3 +137,23 @@ def test_each_format_module_imports_first_in_a_fresh_interpreter(module):
         f"print(read_polar({str(path)!r}).mach.tolist())"
     )
     assert out.splitlines() == ["False", "[0.3, 0.5]"]
+
+
+def test_a_toml_polar_with_a_deep_dotted_key_is_refused_at_once(tmp_path):
+    """A dotted key of 100,000 parts (tomllib's time grows with the square of the depth: tens
+    of seconds) is refused before the parser, naming its line; the format sniffer does not
+    take it for a polar either."""
+    import time
+
+    from helicalc.airfoil.table import PolarFileError
+    from helicalc.airfoil.toml_polar import looks_like_toml, read_toml_polar
+
+    text = 'name = "deep"\n' + ".".join(["a"] * 100_000) + " = 1\n"
+    path = tmp_path / "deep.toml"
+    path.write_text(text)
+    start = time.monotonic()
+    with pytest.raises(PolarFileError) as info:
+        read_toml_polar(path)
+    assert not looks_like_toml(text)
+    assert time.monotonic() - start < 5.0  # the scan is linear: about 0.1 s
+    assert info.value.line == 2 and "nested too deeply" in str(info.value)

@@ -146,7 +146,13 @@ class _Locations:
 
 
 def looks_like_toml(text: str) -> bool:
-    """True when text parses as TOML with polar keys."""
+    """True when text parses as TOML with polar keys (a dotted key nested too deeply for any
+    polar, helicalc.config.errors.deep_dotted_key, is not parsed: tomllib's time grows with
+    the square of its depth)."""
+    from helicalc.config.errors import deep_dotted_key
+
+    if deep_dotted_key(text) is not None:
+        return False
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError:
@@ -271,6 +277,13 @@ def read_toml_polar(path) -> TablePolar:
         raise PolarFileError(path, None, f"cannot read polar file ({exc.strerror})") from None
     except UnicodeDecodeError:
         raise PolarFileError(path, None, "a TOML file must be UTF-8 text") from None
+    from helicalc.config.errors import MAX_KEY_PARTS, deep_dotted_key
+
+    deep = deep_dotted_key(text)
+    if deep is not None:
+        parts, line, table = deep
+        raise PolarFileError(path, line, f"{table}: a dotted key nested too deeply ({parts} parts; at most "
+                             f"{MAX_KEY_PARTS}: a polar needs two)")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
