@@ -395,9 +395,9 @@ def _usage_line(exc) -> str:
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """A Python warning (numpy's arithmetic warnings, ...) as one line on stderr, without the
     source line and the installation's paths."""
-    from helicalc.output.streams import message
+    from helicalc.output.streams import message as write
 
-    message(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
+    write(f"warning: {message} ({category.__name__} in {Path(filename).name}:{lineno})")
 
 
 def main() -> None:

@@ -348,3 +348,11 @@ def test_python_warnings_are_one_line_without_paths(run_helicalc_inprocess, tmp_
         assert line.startswith(("warning: ", "error: ")), proc.stderr
         if line.startswith("warning: "):
             assert "site-packages" not in line and "/" not in line.split("(")[-1], line
+
+
+def test_a_python_warning_is_one_line_with_its_text(capsys):
+    from helicalc.cli import _show_warning
+
+    _show_warning(RuntimeWarning("invalid value encountered in divide"), RuntimeWarning, "/x/y/forward.py", 93)
+    assert capsys.readouterr().err == ("warning: invalid value encountered in divide (RuntimeWarning in "
+                                       "forward.py:93)\n")
