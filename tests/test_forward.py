@@ -204,6 +204,64 @@ def test_forward_command_and_power_curve_json(run_helicalc):
     assert "minimum power" in proc.stderr
 
 
+def test_power_curve_optimum_at_the_end_of_the_speeds_is_none_with_the_reason(run_helicalc_many):
+    """Measured: 0:20:5 printed "minimum power 20.0 m/s; best range 20.0 m/s" (the end of
+    the speeds), and 0:80:40 two numpy RuntimeWarnings; both exit 0, stderr the summary."""
+    import json
+
+    runs = run_helicalc_many({"short": (("power-curve", "--speed", "0:20:5", "--json"), None),
+                              "coarse": (("power-curve", "--speed", "0:80:40"), None)})
+    short = runs["short"]
+    assert short.returncode == 0, short.stderr
+    summary = json.loads(short.stdout)["summary"]
+    assert summary["min_power_speed_m_s"] is None and summary["min_power_w"] is None
+    assert summary["min_power_reason"] == summary["best_range_reason"] == "beyond the speeds computed"
+    assert short.stderr == ("minimum power - (beyond the speeds computed); best range - (beyond the speeds "
+                            "computed); maximum speed not reached (none within the speeds computed)\n")
+    coarse = runs["coarse"]
+    assert coarse.returncode == 0 and "warning" not in coarse.stderr and coarse.stderr.count("\n") == 1
+
+
+def test_power_curve_summary_line_says_what_can_fly():
+    from helicalc.api.forward import power_curve_summary_line
+
+    base = {"min_power_speed_m_s": 36.0, "min_power_w": 97.2e3, "min_power_reason": None,
+            "best_range_speed_m_s": None, "best_range_reason": "beyond the speeds computed",
+            "can_hover": False, "min_speed_m_s": 3.8, "min_speed_limit": "power available",
+            "max_speed_m_s": 43.7, "max_speed_limit": "retreating-blade stall"}
+    assert power_curve_summary_line(base) == (
+        "minimum power 36.0 m/s (97.2 kW); best range - (beyond the speeds computed); cannot hover; "
+        "lowest speed 3.8 m/s, limited by power available; maximum speed 43.7 m/s, limited by "
+        "retreating-blade stall")
+    nothing = dict(base, min_power_speed_m_s=None, min_power_w=None, min_power_reason="no speed trims",
+                   best_range_reason="no speed trims", min_speed_m_s=None, min_speed_limit="no trim",
+                   max_speed_m_s=None, max_speed_limit="no trim")
+    assert power_curve_summary_line(nothing) == ("minimum power - (no speed trims); best range - (no speed "
+                                                 "trims); no speed computed can fly (limited by no trim)")
+    above = dict(base, min_power_speed_m_s=None, min_power_w=None, min_power_reason="below the speeds computed",
+                 can_hover=None, min_speed_m_s=None, min_speed_limit="none within the speeds computed")
+    assert "; lowest speed below the speeds computed; maximum speed 43.7 m/s" in power_curve_summary_line(above)
+    hover = dict(base, can_hover=True, min_speed_m_s=0.0, min_speed_limit=None)
+    assert "hover" not in power_curve_summary_line(hover) and "lowest" not in power_curve_summary_line(hover)
+
+
+def test_power_curve_of_a_helicopter_that_cannot_hover_but_can_fly():
+    """Measured: at 4000 m the power margin is negative in hover only, yet the summary said
+    "maximum speed 0.0 m/s, limited by power available"; at 2500 kg, "0.0 m/s, limited by
+    no trim" while 5-40 m/s trim; at 8000 m, where nothing trims, max_speed_m_s was 0.0."""
+    from helicalc.api.forward import power_curve
+
+    study = helicalc.load("default")
+    high = power_curve(study, [0.0, 5.0, 10.0, 40.0, 45.0, 50.0], altitude_m=4000.0)[1]
+    assert high["can_hover"] is False and high["min_speed_limit"] == "power available"
+    assert 3.0 < high["min_speed_m_s"] < 5.0
+    assert high["max_speed_limit"] == "retreating-blade stall" and 40.0 < high["max_speed_m_s"] < 45.0
+    assert high["min_power_reason"] is None and high["best_range_reason"] == "beyond the speeds computed"
+    none = power_curve(study, [0.0, 40.0], altitude_m=8000.0)[1]
+    assert none["max_speed_m_s"] is None and none["min_speed_m_s"] is None
+    assert none["max_speed_limit"] == "no trim" and none["min_power_reason"] == "no speed trims"
+
+
 def test_power_curve_without_helicopter_table_is_one_line_exit_1(run_helicalc):
     proc = run_helicalc("power-curve", "caradonna_tung", "--speed", "0:20:10")
     assert proc.returncode == 1

@@ -161,7 +161,7 @@ def power_curve(study: Study, speed_m_s, weight_kg=None, altitude_m=None, climb_
     extra["status"] = np.array([trim_status(t, st, curve.tail is not None and m)
                                 for t, st, m in zip(ok, main.stalled_at_last_iterate, main.converged)])
     rows = solution_rows(study, main, extra)
-    summary = curve_summary(flat["speed_m_s"], budget.required * keep, budget.available, main.stalled_retreating,
+    summary = curve_summary(flat["speed_m_s"], budget.required * keep, budget.available, main.stall_margin,
                             main.advancing_tip_mach, heli.max_advancing_tip_mach, ok)
     summary.update(weight_kg=plain(flat["weight_kg"][0]), altitude_m=plain(flat["altitude_m"][0]),
                    climb_rate_m_s=plain(flat["climb_rate_m_s"][0]),
@@ -287,16 +287,34 @@ def forward_run(source, speed_m_s=None, shaft_angle_deg=None, collective_deg=Non
 
 
 def power_curve_summary_line(summary: dict) -> str:
-    """The one-line summary of a power curve (for stderr): minimum-power and best-range speeds,
-    the top speed and what limits it."""
-    def speed(v):
-        return "-" if v is None else f"{v:.1f} m/s"
+    """The one-line summary of a power curve (for stderr): minimum-power and best-range speeds
+    (or why there is none), the lowest speed where the helicopter cannot hover, the top
+    speed and what limits it."""
+    from helicalc.performance.forward import LIMIT_NONE
 
-    top, limit = summary["max_speed_m_s"], summary["max_speed_limit"]
-    return (f"minimum power {speed(summary['min_power_speed_m_s'])}"
-            + (f" ({summary['min_power_w'] / 1000:.1f} kW)" if summary["min_power_w"] else "")
-            + f"; best range {speed(summary['best_range_speed_m_s'])}; maximum speed "
-            + (f"{speed(top)}, limited by {limit}" if top is not None else f"not reached ({limit})"))
+    def speed(v):
+        return f"{v:.1f} m/s"
+
+    def optimum(value, reason):
+        return speed(value) if value is not None else f"- ({reason})"
+
+    parts = [f"minimum power {optimum(summary['min_power_speed_m_s'], summary['min_power_reason'])}"
+             + (f" ({summary['min_power_w'] / 1000:.1f} kW)" if summary["min_power_w"] else ""),
+             f"best range {optimum(summary['best_range_speed_m_s'], summary['best_range_reason'])}"]
+    low, top = summary["min_speed_m_s"], summary["max_speed_m_s"]
+    low_limit, limit = summary["min_speed_limit"], summary["max_speed_limit"]
+    if low is None and top is None and limit != LIMIT_NONE:
+        parts.append(f"no speed computed can fly (limited by {limit})")
+        return "; ".join(parts)
+    if summary["can_hover"] is False:
+        parts.append("cannot hover")
+    if low is None:
+        parts.append("lowest speed below the speeds computed")
+    elif low_limit is not None:
+        parts.append(f"lowest speed {speed(low)}, limited by {low_limit}")
+    parts.append("maximum speed " + (f"{speed(top)}, limited by {limit}" if top is not None
+                                     else f"not reached ({limit})"))
+    return "; ".join(parts)
 
 
 def power_curve_run(source, speed_m_s, weight_kg=None, altitude_m=None, climb_rate_m_s=None, flight=None,

@@ -112,12 +112,14 @@ class ForwardSolution:
     (1 + mu) Omega R / a [-]; retreating_incidence: the largest incidence on the
     retreating side (pi < psi < 2 pi, outside reversed flow, x >= 0.5) [rad];
     stalled_retreating: an element there is past the stall incidence of its section at
-    its Mach number; converged; flow_state: FORWARD_FLIGHT where the edgewise speed mu Omega R
-    is at least the hover induced velocity v_h at this thrust (the wake is blown clear of
-    the disc), else the axial flow state (helicalc.theory.descent) of the flow through the
-    disc lambda_c Omega R, so that a slow descent is flagged as the vortex ring state it is;
-    iterations (Newton). elements: the disc's element arrays
-    (K, azimuths, stations) when asked for.
+    its Mach number; stall_margin: the largest alpha - alpha_stall(M) there [rad], positive
+    exactly where stalled_retreating is set (the flag as a continuous quantity, which the
+    power curve interpolates for the speed of stall onset); converged; flow_state:
+    FORWARD_FLIGHT where the edgewise speed mu Omega R is at least the hover induced velocity
+    v_h at this thrust (the wake is blown clear of the disc), else the axial flow state
+    (helicalc.theory.descent) of the flow through the disc lambda_c Omega R, so that a slow
+    descent is flagged as the vortex ring state it is; iterations (Newton). elements: the
+    disc's element arrays (K, azimuths, stations) when asked for.
     """
 
     speed: np.ndarray = output("speed_m_s", "speed", "m/s", ".4g")
@@ -152,6 +154,7 @@ class ForwardSolution:
     iterations: np.ndarray = None
     elements: dict | None = None
     stalled_at_last_iterate: np.ndarray = None  # retreating stall of the last iterate, converged or not
+    stall_margin: np.ndarray = None
 
 
 # ----------------------------------------------------------------------------- stall incidence
@@ -309,6 +312,7 @@ def assemble(rotor, cond: ForwardConditions, ev: dict, converged, iterations, ke
     alpha = np.where(retreating, sec["alpha"], -np.inf)
     stall_pos, stall_neg = stall_incidence(rotor.polar, sec["mach"])
     stalled = np.any(retreating & (sec["alpha"] > stall_pos), axis=(1, 2))
+    past = np.where(retreating, sec["alpha"] - stall_pos, -np.inf).max(axis=(1, 2))
     elements = None
     if keep_elements:
         elements = {"azimuth": np.arctan2(el.sin_psi[0, :, 0], el.cos_psi[0, :, 0]) % (2 * np.pi),
@@ -332,6 +336,7 @@ def assemble(rotor, cond: ForwardConditions, ev: dict, converged, iterations, ke
                                                   rotor.disc_area), UNKNOWN_STATE),
         omega=cond.omega, density=cond.density, speed_of_sound=cond.speed_of_sound,
         iterations=np.asarray(iterations), elements=elements, stalled_at_last_iterate=stalled,
+        stall_margin=np.where(np.isfinite(past), past, np.nan) * mask,
     )
 
 
