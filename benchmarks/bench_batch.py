@@ -16,7 +16,8 @@ few dozen BEMT solves: work enough per file for the worker processes to pay), at
 
 Each batch's CSV is checked against the one-by-one rows (the same text after the source
 cell). Run it with the package installed:
-`python benchmarks/bench_batch.py` (helicalc next to the interpreter, or on PATH).
+`python benchmarks/bench_batch.py` (helicalc next to the interpreter, or on PATH; --smoke:
+one file, one round).
 """
 
 from __future__ import annotations
@@ -81,7 +82,11 @@ def main() -> None:
     parser.add_argument("--counts", default="1,10,100", help="numbers of rotor files (default 1,10,100)")
     parser.add_argument("--trim-counts", default="1,10", help="numbers of rotor files for trim (default 1,10)")
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds, the median is shown")
+    parser.add_argument("--smoke", action="store_true",
+                        help="one file, one round (--counts 1 --trim-counts 1 --rounds 1): that it runs")
     options = parser.parse_args()
+    if options.smoke:
+        options.counts, options.trim_counts, options.rounds = "1", "1", 1
     exe = helicalc()
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     print(f"N rotor files (variants of the bundled default rotor); {cores} cores; "

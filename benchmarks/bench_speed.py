@@ -6,6 +6,7 @@ peer columns, dynbem (the `peer` extra):
     python3 -m venv /tmp/peer && /tmp/peer/bin/pip install '.[peer]'   # not editable: see below
     /tmp/peer/bin/python benchmarks/bench_speed.py            # about 5 minutes
     /tmp/peer/bin/python benchmarks/bench_speed.py --quick    # no 10^6-point sweep, fewer rounds
+    python benchmarks/bench_speed.py --smoke                  # every part at its smallest: that it runs
     python benchmarks/bench_speed.py --cold /tmp/a/bin/helicalc /tmp/b/bin/helicalc   # two versions' starts
 
 Both codes get the Caradonna-Tung rotor (2 blades, R = 1.143 m, root cutout 0.19 m,
@@ -98,10 +99,10 @@ def timed(fn, number=1) -> float:
     return (time.process_time() - start) / number
 
 
-def in_process(rounds: int) -> dict:
+def in_process(rounds: int, points: int = 1000) -> dict:
     rotor, options, conditions, solve = helicalc_case()
     peer = dynbem_case()
-    climb = np.linspace(0.0, 10.0, 1000)
+    climb = np.linspace(0.0, 10.0, points)
     sweep, hover = conditions(climb), conditions(0.0)
     solve(rotor, sweep, options), solve(rotor, hover, options)  # warm-up
     if peer is not None:
@@ -205,19 +206,23 @@ def growth(points_list, stations_list) -> list[tuple[int, int, float]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="no 10^6-point sweep, fewer rounds")
+    parser.add_argument("--smoke", action="store_true",
+                        help="one round, 10-point sweeps, a 1000-point CLI sweep, one cold start: that it runs")
     parser.add_argument("--cold", nargs="+", metavar="EXE",
                         help="only the cold start of these helicalc executables (versions in their own venvs), interleaved")
     args = parser.parse_args()
     if args.cold:
         print_cold_start(args.cold, 21)
         return
-    rounds = 3 if args.quick else 7
+    rounds = 1 if args.smoke else 3 if args.quick else 7
+    starts = 1 if args.smoke else 7 if args.quick else 15
+    points = 10 if args.smoke else 1000
     exe = shutil.which("helicalc", path=str(Path(sys.executable).parent)) or shutil.which("helicalc")
 
-    r = in_process(rounds)
+    r = in_process(rounds, points)
     print(f"in process, Caradonna-Tung rotor, {STATIONS} stations, linear section (median of {rounds} "
           "interleaved rounds):")
-    print(f"  1000-point climb sweep, per point: helicalc {r['sweep'] * 1e3:.4f} ms", end="")
+    print(f"  {points}-point climb sweep, per point: helicalc {r['sweep'] * 1e3:.4f} ms", end="")
     if r["peer_sweep"]:
         print(f", dynbem {r['peer_sweep'] * 1e3:.4f} ms: helicalc {r['ratio_sweep']:.2f}x faster")
     else:
@@ -230,16 +235,17 @@ def main() -> None:
     else:
         print()
     if exe:
-        for points in (10**5,) + (() if args.quick else (10**6,)):
-            wall, rss, rows = cli_sweep(exe, points)
-            print(f"  helicalc sweep --csv FILE, {points} points: {wall:.1f} s wall "
-                  f"({wall / points * 1e3:.3f} ms per point), peak resident {rss:.0f} MB, {rows} rows")
-        print_cold_start([exe], 7 if args.quick else 15)
+        sizes = (1000,) if args.smoke else (10**5,) + (() if args.quick else (10**6,))
+        for size in sizes:
+            wall, rss, rows = cli_sweep(exe, size)
+            print(f"  helicalc sweep --csv FILE, {size} points: {wall:.1f} s wall "
+                  f"({wall / size * 1e3:.3f} ms per point), peak resident {rss:.0f} MB, {rows} rows")
+        print_cold_start([exe], starts)
         print(f"  helicalc's own share of that start (import and run after the four): "
-              f"{own_start(7 if args.quick else 15) * 1e3:.1f} ms (median)")
+              f"{own_start(starts) * 1e3:.1f} ms (median)")
     print("in-process totals-only solve [s] by points (rows) and stations (columns):")
-    points_list = (1, 10, 100, 1000, 10**4, 10**5)
-    stations_list = (20, 100, 400)
+    points_list = (1, 10) if args.smoke else (1, 10, 100, 1000, 10**4, 10**5)
+    stations_list = (20,) if args.smoke else (20, 100, 400)
     table = growth(points_list, stations_list)
     print("  points " + "".join(f"{s:>12d}" for s in stations_list))
     for p in points_list:

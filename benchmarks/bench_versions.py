@@ -3,6 +3,7 @@
 Run from the repository root in an environment with helicalc installed:
 
     python benchmarks/bench_versions.py main            # or any revision git knows; --rounds N
+    python benchmarks/bench_versions.py HEAD --smoke    # one round of a 100-point sweep: that it runs
 
 The revision's helicalc package is taken from git (`git archive`) into a temporary folder
 under the name helicalc_base (its absolute imports renamed), so both versions are imported
@@ -47,8 +48,9 @@ def extract(revision: str, folder: Path) -> None:
         path.write_text(pattern.sub("helicalc_base", text))
 
 
-def case(package: str):
-    """(sweep, hover): the two solves of bench_speed.py's case with that package."""
+def case(package: str, points: int = 1000):
+    """(sweep, hover): the two solves of bench_speed.py's case with that package (a sweep of
+    that many points)."""
     def part(name):
         return importlib.import_module(f"{package}.{name}")
 
@@ -63,7 +65,7 @@ def case(package: str):
         return part("results").OperatingConditions.broadcast(math.radians(COLLECTIVE_DEG), climb, omega,
                                                              atm.density, atm.speed_of_sound)
 
-    sweep, hover = conditions(np.linspace(0.0, 10.0, 1000)), conditions(0.0)
+    sweep, hover = conditions(np.linspace(0.0, 10.0, points)), conditions(0.0)
     return (lambda: bemt.solve(rotor, sweep, options)), (lambda: bemt.solve(rotor, hover, options))
 
 
@@ -71,11 +73,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("revision", help="the earlier revision (git), e.g. main")
     parser.add_argument("--rounds", type=int, default=21, help="interleaved rounds (default 21)")
+    parser.add_argument("--smoke", action="store_true", help="one round of a 100-point sweep: that it runs")
     args = parser.parse_args()
+    points, hovers = (100, 2) if args.smoke else (1000, 20)
+    if args.smoke:
+        args.rounds = 1
     with tempfile.TemporaryDirectory() as folder:
         extract(args.revision, Path(folder))
         sys.path.insert(0, folder)
-        versions = {args.revision: case("helicalc_base"), "this tree": case("helicalc")}
+        versions = {args.revision: case("helicalc_base", points), "this tree": case("helicalc", points)}
         names = list(versions)
         for sweep, hover in versions.values():  # warm-up
             sweep(), hover()
@@ -85,15 +91,15 @@ def main() -> None:
                 sweep, hover = versions[name]
                 start = time.process_time()
                 sweep()
-                times[name][0].append((time.process_time() - start) / 1000)
+                times[name][0].append((time.process_time() - start) / points)
                 start = time.process_time()
-                for _ in range(20):
+                for _ in range(hovers):
                     hover()
-                times[name][1].append((time.process_time() - start) / 20)
+                times[name][1].append((time.process_time() - start) / hovers)
     print(f"in process, Caradonna-Tung rotor, {STATIONS} stations, linear section ({args.rounds} interleaved rounds):")
     for name in names:
         s, h = times[name]
-        print(f"  {name}: 1000-point climb sweep per point {statistics.median(s) * 1e3:.4f} ms "
+        print(f"  {name}: {points}-point climb sweep per point {statistics.median(s) * 1e3:.4f} ms "
               f"(min {min(s) * 1e3:.4f}), hover {statistics.median(h) * 1e3:.3f} ms (min {min(h) * 1e3:.3f})")
     (s0, h0), (s1, h1) = times[names[0]], times[names[1]]
     print(f"  {names[0]} / this tree, median per round: sweep {statistics.median(a / b for a, b in zip(s0, s1)):.3f}, "

@@ -4,7 +4,8 @@ The peer is a benchmark-only dependency, never a runtime one. Run it in its own 
 
     python3 -m venv /tmp/peerfw
     /tmp/peerfw/bin/pip install dynbem==0.8.0 -e .
-    /tmp/peerfw/bin/python benchmarks/compare_peer_forward.py      # Markdown tables to stdout, ~3 s
+    /tmp/peerfw/bin/python benchmarks/compare_peer_forward.py      # Markdown tables to stdout, ~7 s
+    /tmp/peerfw/bin/python benchmarks/compare_peer_forward.py --smoke   # three points: that it runs
 
 Same rotor and section in both codes: the Caradonna-Tung-like rotor of compare_peer.py (2 blades,
 R 1.143 m, sigma 0.106, untwisted), 8 deg collective, no cyclic, C_L = 6.07 alpha clipped at 1.2,
@@ -99,6 +100,7 @@ gives a small downward one (helicalc's own bundled NACA 0012 table, trailing edg
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 import time
@@ -126,6 +128,7 @@ AZIMUTHS = 36  # both codes' default
 COLLECTIVE_DEG = 8.0
 SHAFT_ANGLES_DEG = (-5.0, 0.0, 5.0)
 ADVANCE_RATIOS = (0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35)
+SMOKE_POINTS = ((0.0, 0.0), (0.2, 5.0), (0.35, -5.0))  # (mu, alpha_s [deg]) of --smoke: hover, both branches
 
 # The Caradonna-Tung-like rotor of benchmarks/compare_peer.py (its first rotor), untwisted:
 # blades, R [m], root cutout [m], chord [m], rpm, lift slope [1/rad], cl_max, cd0
@@ -441,7 +444,7 @@ def element_loads(sol, alpha_s, theta1c=0.0, theta1s=0.0, rules="helicalc"):
     reversed-flow elements (u_T <= 0) and adds dynbem's post-stall drag; "helicalc, reversed flow
     skipped" only skips them. (C_T, C_Q, C_H, C_Y), each (P,)."""
     el = sol.elements
-    psi = el["azimuth"]
+    psi = el["azimuth"][None, :, None]  # the grid's azimuths (azimuths,), against the (P, azimuths, stations) arrays
     x = el["r_over_r"][None, None, :]
     u_t = el["u_t"]
     mu = sol.advance_ratio[:, None, None]
@@ -476,11 +479,18 @@ def g(v, digits=5):
     return f"{v:.{digits}g}"
 
 
-def points_grid():
+def points_grid(smoke=False):
+    """(mu, alpha_s [rad]) of the tables: every shaft angle x advance ratio, or SMOKE_POINTS."""
+    if smoke:
+        return [(mu, math.radians(a)) for mu, a in SMOKE_POINTS]
     return [(mu, math.radians(a)) for a in SHAFT_ANGLES_DEG for mu in ADVANCE_RATIOS]
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--smoke", action="store_true",
+                        help="three points and one hover collective: that the script runs (a few seconds)")
+    smoke = parser.parse_args().smoke
     start = time.perf_counter()
     from importlib.metadata import version as dist_version
 
@@ -489,7 +499,7 @@ def main() -> None:
           f"no cyclic, rigid blades (no flapping), C_L = {SLOPE} alpha clipped at {CL_MAX}, C_D = {CD0}, "
           f"sea level, {STATIONS} stations x {AZIMUTHS} azimuths in both codes. Shaft angle alpha_s "
           f"positive nose down; C_H rearward, C_Y toward the advancing side (helicalc's signs).\n")
-    pts = points_grid()
+    pts = points_grid(smoke)
     pp = PeerPittPeters()
 
     # ------------------------------------------------------------- 1. frames and signs
@@ -568,7 +578,7 @@ def main() -> None:
     print("| collective [deg] | C_T dynbem | replica | replica, no swirl | exact | helicalc | diff vs dynbem "
           "| diff vs exact |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for theta in (2.0, 8.0, 12.0):
+    for theta in (8.0,) if smoke else (2.0, 8.0, 12.0):
         p = peer_quasi_static([(0.0, 0.0)], theta)[0]
         rep = replica_quasi_static(0.0, 0.0, True, theta)[0]
         ns = replica_quasi_static(0.0, 0.0, False, theta)[0]
