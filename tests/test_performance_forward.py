@@ -16,6 +16,7 @@ from helicalc.performance.forward import (
     LIMIT_STALL,
     LIMIT_TRIM,
     NO_TRIM_ANYWHERE,
+    ONE_SPEED,
     crossing,
     interior_minimum,
     parabola_vertex,
@@ -87,6 +88,13 @@ def test_an_optimum_at_an_end_of_the_speeds_computed_is_none_with_the_reason(spe
     assert out[f"{key}_speed_m_s"] is None and out[f"{key}_reason"] == reason
     if key == "min_power":
         assert out["min_power_w"] is None
+
+
+def test_one_speed_has_no_optimum():
+    out = curve(np.array([40.0]))
+    assert out["min_power_reason"] == out["best_range_reason"] == ONE_SPEED
+    assert out["min_speed_m_s"] is None and out["max_speed_m_s"] is None  # both beyond it
+    assert out["min_speed_limit"] == out["max_speed_limit"] == LIMIT_NONE
 
 
 def test_an_optimum_next_to_a_speed_that_does_not_trim_is_none():

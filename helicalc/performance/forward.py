@@ -93,6 +93,7 @@ BEYOND = "beyond the speeds computed"
 BELOW_TRIM = "below the speeds that trim"
 BEYOND_TRIM = "beyond the speeds that trim"
 NO_TRIM_ANYWHERE = "no speed trims"
+ONE_SPEED = "one speed computed"
 
 LIMIT_SPEED_KEYS = ((LIMIT_POWER, "power_limit_speed_m_s"), (LIMIT_STALL, "stall_limit_speed_m_s"),
                     (LIMIT_MACH, "mach_limit_speed_m_s"))
@@ -125,11 +126,13 @@ def interior_minimum(x, y, valid):
     (None, None, reason) where the lowest point is not between two valid points, since
     the minimum may then lie outside them: BELOW / BEYOND (the first / last point
     computed), BELOW_TRIM / BEYOND_TRIM (a neighbour that is not valid),
-    NO_TRIM_ANYWHERE (no valid point)."""
+    NO_TRIM_ANYWHERE (no valid point), ONE_SPEED (a single point, both ends at once)."""
     y = np.asarray(y, dtype=float)
     ok = np.asarray(valid, dtype=bool) & np.isfinite(y)
     if not ok.any():
         return None, None, NO_TRIM_ANYWHERE
+    if y.size == 1:
+        return None, None, ONE_SPEED
     i = int(np.flatnonzero(ok)[np.argmin(y[ok])])
     if i == 0:
         return None, None, BELOW
