@@ -509,3 +509,11 @@ def test_an_output_that_is_a_polar_the_rotor_file_names_is_refused(run_helicalc,
         assert proc.returncode == 1
         assert_one_line_error(proc, "is also an input of the command (the polar of ROTOR p.toml: my.csv)")
         assert (tmp_path / "my.csv").read_bytes() == polar
+
+
+def test_a_python_warning_is_one_line_with_its_text(capsys):
+    from helicalc.cli import _show_warning
+
+    _show_warning(RuntimeWarning("invalid value encountered in divide"), RuntimeWarning, "/x/y/forward.py", 93)
+    assert capsys.readouterr().err == ("warning: invalid value encountered in divide (RuntimeWarning in "
+                                       "forward.py:93)\n")
