@@ -5,7 +5,8 @@ worker processes, helicalc.batch) or a ``guarded()`` block is open (the command 
 run, helicalc.cli.main), SIGTERM and SIGINT are handled: the registered files are removed
 and the registered workers ended (``ending``), then SIGTERM ends the process with the
 signal's usual exit status (128 + 15) and SIGINT goes on as before (KeyboardInterrupt: the
-command line ends quietly, 130). A signal whose disposition was "ignore" (a background job
+command line ends quietly, 130), but for a batch's: with its workers ended, SIGINT ends the
+process at once too (130), as unwinding through the pool's shutdown can wait on their queues. A signal whose disposition was "ignore" (a background job
 of a script ignores SIGINT) stays ignored. ``held()`` delays both signals while a file or a
 process is being made and registered, so that none arrives between the two; a forked child
 starts with nothing registered (its parent's files are not its own). Main thread only,
@@ -49,10 +50,13 @@ def clean_up() -> None:
 
 def _handler(signum, frame):
     previous = _previous.get(signum)  # before clean_up, whose last discard_file may restore it
+    workers = bool(_endings)
     clean_up()
-    if callable(previous):  # SIGINT's default_int_handler (KeyboardInterrupt), a caller's own
+    # with worker processes just ended, the process ends here too: unwinding a
+    # KeyboardInterrupt through the pool's shutdown can wait forever on the workers' queues
+    if callable(previous) and not workers:  # SIGINT's default_int_handler (KeyboardInterrupt)
         return previous(signum, frame)
-    os._exit(128 + signum)
+    os._exit(128 + signum)  # no flush: a full pipe whose reader waits must not hold the end
 
 
 def _install() -> None:

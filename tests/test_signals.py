@@ -46,15 +46,37 @@ def test_sigint_removes_the_registered_files_then_interrupts(tmp_path):
 
 def test_a_signal_held_is_delivered_after_the_block(tmp_path):
     """held(): nothing comes between making a file and registering it."""
-    ended = []
-    with signals.ending(lambda: ended.append(True)):
-        with pytest.raises(KeyboardInterrupt):
-            with signals.held():
-                os.kill(os.getpid(), signal.SIGINT)
-                for _ in range(1000):  # bytecodes where an unheld signal would be handled
-                    pass
-                assert ended == []
-    assert ended == [True]
+    made = tmp_path / "out.csv.tmp"
+    made.write_text("")
+    with pytest.raises(KeyboardInterrupt):
+        with signals.held():
+            os.kill(os.getpid(), signal.SIGINT)
+            signals.add_file(str(made))
+            for _ in range(1000):  # bytecodes where an unheld signal would be handled
+                pass
+            assert made.exists()
+    assert not made.exists()
+
+
+def test_a_signal_to_a_batch_ends_its_workers_and_the_process():
+    """With workers registered (ending), SIGINT as SIGTERM: the workers ended, then the process
+    ends at once with 128 + the signal (unwinding through a pool's shutdown could wait on the
+    ended workers' queues: seen as a batch that hung on Ctrl-C)."""
+    import subprocess
+    import sys
+
+    code = """
+import os, signal, sys, time
+from helicalc import signals
+with signals.ending(lambda: print("ended", flush=True)):
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(5)
+print("not reached", flush=True)
+"""
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=30)
+    assert proc.returncode == 130, proc.stderr
+    assert proc.stdout == "ended\n"
+    assert proc.stderr == ""
 
 
 def test_a_forked_child_starts_with_nothing_of_its_parents(tmp_path):
