@@ -11,6 +11,25 @@ import pytest
 from helicalc import signals
 
 
+@pytest.fixture(autouse=True)
+def _a_fresh_start(monkeypatch):
+    """These tests signal this process itself, so each starts as a fresh command line would:
+    nothing registered, Python's own handlers. Another test's leftovers (a batch generator not
+    yet collected, whose workers' ending is still registered; a registration never released)
+    would change what the signal does here, up to ending the whole test run."""
+    import gc
+
+    gc.collect()
+    for name, value in (("_files", set()), ("_endings", []), ("_previous", {}), ("_users", 0)):
+        monkeypatch.setattr(signals, name, value)
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    yield
+    signal.signal(signal.SIGINT, before[0])
+    signal.signal(signal.SIGTERM, before[1])
+
+
 def test_the_handlers_are_in_place_while_guarded_and_restored_after():
     before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with signals.guarded():
