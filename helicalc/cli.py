@@ -283,9 +283,6 @@ def _sweep_title(study, summary) -> str:
 
 # ----------------------------------------------------------------------------- bundled configs
 
-CONFIG_COLUMNS_KEYS = ("name", "rotor", "blades", "radius_m", "airfoil", "file")
-
-
 @app.command("configs")
 @handles_input_errors
 @command(*OUTPUT)
@@ -303,7 +300,7 @@ def configs(options):
         airfoil = section.airfoil if isinstance(section.airfoil, str) else section.airfoil.model
         rows.append({"name": name, "rotor": section.name, "blades": section.blades,
                      "radius_m": section.radius_m, "airfoil": airfoil, "file": str(path)})
-    if emit(rows, rows, list(CONFIG_COLUMNS_KEYS), options.json_out, options.csv_out):
+    if emit(rows, rows, [c.key for c in CONFIG_LIST] + ["file"], options.json_out, options.csv_out):
         print_row_table("bundled rotor files (helicalc hover NAME)", rows, CONFIG_LIST, sys.stdout)
 
 

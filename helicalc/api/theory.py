@@ -22,13 +22,11 @@ HORSEPOWER_W = 745.69987  # [W] one mechanical horsepower (the notes' design tab
 
 
 def collective_limits_deg() -> tuple[float, float]:
-    """The collective theta_75 [deg] allowed: the files' limits (config.schema.CollectiveDeg)."""
-    from annotated_types import Ge, Le
+    """The collective theta_75 [deg] allowed: the files' limits (config.schema.COLLECTIVE_RANGE_DEG)."""
+    from helicalc.config.schema import COLLECTIVE_RANGE_DEG
 
-    from helicalc.config.schema import CollectiveDeg
-
-    limits = [m for info in CollectiveDeg.__metadata__ for m in info.metadata]
-    return (float(next(m.ge for m in limits if isinstance(m, Ge))), float(next(m.le for m in limits if isinstance(m, Le))))
+    low, high = COLLECTIVE_RANGE_DEG
+    return float(low), float(high)
 
 
 def _hover(study: Study, collective: float):

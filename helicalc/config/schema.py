@@ -22,7 +22,9 @@ Finite = Annotated[float, Field(allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 # -- the limits, once
-CollectiveDeg = Annotated[float, Field(ge=-30, le=45, allow_inf_nan=False)]  # theta_75 [deg]
+COLLECTIVE_RANGE_DEG = (-30, 45)  # theta_75 [deg], both ends allowed
+_COLLECTIVE_LOW, _COLLECTIVE_HIGH = COLLECTIVE_RANGE_DEG
+CollectiveDeg = Annotated[float, Field(ge=_COLLECTIVE_LOW, le=_COLLECTIVE_HIGH, allow_inf_nan=False)]  # theta_75 [deg]
 ClimbRate = Annotated[float, Field(ge=-200, le=200, allow_inf_nan=False)]  # V_z [m/s]
 AltitudeM = Annotated[float, Field(ge=-500, le=20000, allow_inf_nan=False)]  # [m], the ISA model's range
 IsaOffset = Annotated[float, Field(ge=-80, le=80, allow_inf_nan=False)]  # [K]
